@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.25)
+project(activa LANGUAGES CXX VERSION 0.1)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(ACTIVA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ACTIVA_BUILD_BENCH "Build build/activa_bench" ON)
+
+# Warnings are errors for our code only; third-party headers come in as SYSTEM includes.
+add_library(activa_warnings INTERFACE)
+target_compile_options(activa_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+if(ACTIVA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+# Debian ships OpenCV's CMake config only with the all-modules libopencv-dev; we install just the
+# modules we use, so we find them by hand and define the usual variables and targets.
+find_path(OpenCV_INCLUDE_DIRS opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+set(OpenCV_LIBS "")
+foreach(m core imgproc imgcodecs)
+  find_library(OpenCV_${m}_LIBRARY opencv_${m} REQUIRED)
+  add_library(opencv_${m} SHARED IMPORTED GLOBAL)
+  set_target_properties(opencv_${m} PROPERTIES IMPORTED_LOCATION ${OpenCV_${m}_LIBRARY}
+    INTERFACE_SYSTEM_INCLUDE_DIRECTORIES ${OpenCV_INCLUDE_DIRS} INTERFACE_INCLUDE_DIRECTORIES ${OpenCV_INCLUDE_DIRS})
+  list(APPEND OpenCV_LIBS opencv_${m})
+endforeach()
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+if(ACTIVA_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+set(ACTIVA_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(engine)
+add_subdirectory(platform)
+add_subdirectory(primitives)
+add_subdirectory(examples)
+
+# Everything a program needs. Component libraries register themselves from static
+# initialisers, so they are linked whole (otherwise the linker drops the registrations).
+add_library(activa_all INTERFACE)
+target_link_libraries(activa_all INTERFACE
+  activa_engine activa_platform
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,activa_primitives>"
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,activa_examples>")
+
+add_subdirectory(tools)
+
+enable_testing()
+include(GoogleTest)
+add_subdirectory(tests)
+if(ACTIVA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

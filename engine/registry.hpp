@@ -1,0 +1,28 @@
+// The component registry: one line per component type makes it available to every engine,
+// to the YAML behaviours and to the checker.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace activa {
+
+class Component;
+
+struct Registration {
+  std::string name;
+  std::function<std::unique_ptr<Component>()> make;
+};
+
+const std::vector<Registration>& registered_components();
+
+struct Registrar {
+  Registrar(const char* name, std::function<std::unique_ptr<Component>()> make);
+};
+
+}  // namespace activa
+
+#define ACTIVA_REGISTER_COMPONENT(Type) \
+  static const ::activa::Registrar activa_registrar_##Type{#Type, [] { return std::make_unique<Type>(); }}

@@ -1,0 +1,41 @@
+// The "recognition values" of paper 6.2: the thresholds of the blob rules. They are per venue
+// like the colours, so a calibration file may override them in its `detector:` section.
+#pragma once
+
+namespace activa::perception {
+
+struct DetectorParams {
+  // Classify every step_x-th column and step_y-th row. With step_x = 2 each YUYV pixel pair is
+  // classified once (its two Y averaged), which is where the 4:2:2 chroma lives anyway.
+  int step_x = 2;
+  int step_y = 2;
+
+  // Horizon: a column's carpet starts at the first run of this many green cells (one cell is
+  // noise), and the horizon exists only when this fraction of the columns shows carpet.
+  int horizon_min_run = 3;
+  double horizon_min_columns = 0.15;
+
+  // Ball (paper 5.1.1: size, density, centre of mass under the horizon).
+  int ball_min_pixels = 12;           // image pixels (not cells)
+  double ball_min_density = 0.45;     // pixels / bounding-box area; a disc is pi/4
+  double ball_max_aspect = 1.8;       // long side / short side, for a ball not cut by a border
+  double ball_horizon_margin = 4.0;   // pixels: the centre may be this far above the horizon
+  double ball_max_fill = 0.5;         // a ball blob covering more of the image than this is a wall
+
+  // Goals: big enough, and the centre of mass at a bounded distance from the horizon, measured
+  // in blob heights (positive = centre above the horizon).
+  int goal_min_pixels = 60;
+  int goal_min_height = 6;            // pixels
+  double goal_min_density = 0.08;
+  double goal_horizon_min = -0.6;
+  double goal_horizon_max = 1.2;
+  double goal_post_band = 0.2;        // fraction of the goal's width searched for each post
+
+  // Any ball (paper's Any Ball Challenge): round blobs of any class but green under the horizon.
+  double any_ball_min_density = 0.6;
+  double any_ball_max_density = 0.95;
+  double any_ball_max_aspect = 1.4;
+  int any_ball_min_pixels = 40;
+};
+
+}  // namespace activa::perception

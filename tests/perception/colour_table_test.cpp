@@ -1,0 +1,90 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "primitives/perception/colour_table.hpp"
+#include "synthetic_image.hpp"
+
+namespace activa::perception {
+namespace {
+
+ColourCalibration parse_ok(const std::string& text) {
+  Diagnostics d;
+  auto cal = parse_calibration(text, "t.yaml", d);
+  EXPECT_TRUE(cal) << (d.empty() ? "" : d[0].str());
+  return cal ? *cal : ColourCalibration{};
+}
+
+TEST(ColourTable, EmptyTableClassifiesNothing) {
+  ColourTable t;
+  EXPECT_EQ(t.classify(128, 128, 128), ColourClass::None);
+}
+
+TEST(ColourTable, BoxesClaimTheirRangesOnly) {
+  ColourTable t;
+  t.build(parse_ok("classes:\n  orange:\n    boxes:\n      - {y: [40, 200], u: [20, 80], v: [170, 240]}\n"));
+  EXPECT_EQ(t.classify(100, 50, 200), ColourClass::Orange);
+  EXPECT_EQ(t.classify(40, 20, 170), ColourClass::Orange);
+  EXPECT_EQ(t.classify(203, 83, 243), ColourClass::Orange);  // same 6-bit cell as the upper bound
+  EXPECT_EQ(t.classify(100, 50, 160), ColourClass::None);
+  EXPECT_EQ(t.classify(30, 50, 200), ColourClass::None);
+}
+
+TEST(ColourTable, SamplesClaimTheirNeighbourhood) {
+  ColourTable t;
+  t.build(parse_ok("classes:\n  green:\n    radius: 8\n    yuv: [[96, 100, 80]]\n"));
+  EXPECT_EQ(t.classify(96, 100, 80), ColourClass::Green);
+  EXPECT_EQ(t.classify(104, 92, 88), ColourClass::Green);  // within 8 per channel (2 cells)
+  EXPECT_EQ(t.classify(120, 100, 80), ColourClass::None);
+}
+
+TEST(ColourTable, OverlapGoesToTheClassWithMoreSamplesAndIsCounted) {
+  ColourTable t;
+  const auto st = t.build(parse_ok(
+      "classes:\n"
+      "  orange:\n    radius: 8\n    yuv: [[120, 60, 200, 1]]\n"
+      "  yellow:\n    radius: 8\n    yuv: [[128, 60, 200, 50]]\n"));
+  EXPECT_EQ(t.classify(124, 60, 200), ColourClass::Yellow);
+  EXPECT_GT(st.contested_total, 0);
+  EXPECT_EQ(st.contested[index(ColourClass::Orange)], st.contested_total);
+  EXPECT_GT(st.cells[index(ColourClass::Yellow)], st.cells[index(ColourClass::Orange)]);
+}
+
+TEST(ColourTable, MinCountDropsRareSamples) {
+  ColourTable t;
+  t.build(parse_ok("classes:\n  white:\n    radius: 0\n    min_count: 3\n    yuv: [[240, 128, 128, 5], [10, 10, 10, 1]]\n"));
+  EXPECT_EQ(t.classify(240, 128, 128), ColourClass::White);
+  EXPECT_EQ(t.classify(10, 10, 10), ColourClass::None);
+}
+
+TEST(ColourTable, SimCalibrationClassifiesTheNominalColours) {
+  Diagnostics d;
+  auto cal = load_calibration_file(testing::sim_calibration(), d);
+  ASSERT_TRUE(cal) << d[0].str();
+  ColourTable t;
+  t.build(*cal);
+  auto cls = [&](Yuv c) { return t.classify(c.y, c.u, c.v); };
+  EXPECT_EQ(cls(testing::orange()), ColourClass::Orange);
+  EXPECT_EQ(cls(testing::green()), ColourClass::Green);
+  EXPECT_EQ(cls(testing::white()), ColourClass::White);
+  EXPECT_EQ(cls(testing::yellow()), ColourClass::Yellow);
+  EXPECT_EQ(cls(testing::blue()), ColourClass::Blue);
+  EXPECT_EQ(cls(testing::sky()), ColourClass::None);
+  // A shaded ball (70 % brightness) is still orange.
+  EXPECT_EQ(cls(rgb_to_yuv({178, 84, 0})), ColourClass::Orange);
+}
+
+TEST(ColourTable, BuildsWithinFiftyMilliseconds) {
+  Diagnostics d;
+  auto cal = load_calibration_file(testing::sim_calibration(), d);
+  ASSERT_TRUE(cal);
+  ColourTable t;
+  t.build(*cal);  // warm the buffers
+  const auto t0 = std::chrono::steady_clock::now();
+  t.build(*cal);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(ms, 50.0);
+}
+
+}  // namespace
+}  // namespace activa::perception
