@@ -14,7 +14,9 @@ option(ACTIVA_BUILD_BENCH "Build build/activa_bench" ON)
 
 # Warnings are errors for our code only; third-party headers come in as SYSTEM includes.
 add_library(activa_warnings INTERFACE)
-target_compile_options(activa_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+target_compile_options(activa_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
+  # GCC 12 reports std::string concatenation as overlapping memcpy at -O2 (GCC bug 105329).
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 if(ACTIVA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

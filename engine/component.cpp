@@ -72,6 +72,15 @@ int Component::declare_child(std::string name, Role role) {
   return static_cast<int>(child_decls_.size() - 1);
 }
 
+void Component::set_default_rate(double hz) {
+  const bool overridden = rate_hz_ != default_rate_hz_;
+  default_rate_hz_ = hz;
+  if (!overridden) {
+    rate_hz_ = hz;
+    period_ = period_of(hz);
+  }
+}
+
 void Component::clear_children() { child_decls_.clear(); }
 
 NumberIn Component::number_in(std::string name, double def, double min, double max, std::string doc) {

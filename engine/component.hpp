@@ -226,6 +226,7 @@ class Component {
   int declare_child(std::string name, Role role);
   void clear_children();
   void set_output(int i, double v) { outputs_[static_cast<std::size_t>(i)] = v; }
+  void set_default_rate(double hz);
 
  private:
   friend class Engine;

@@ -16,7 +16,7 @@ std::string first_error(const std::string& text) {
 
 TEST(CalibrationErrors, UnknownClassWithPosition) {
   EXPECT_EQ(first_error("classes:\n  purple:\n    yuv: [[1, 2, 3]]\n"),
-            "cal.yaml:2:3: error: unknown colour class 'purple' (expected orange, green, white, yellow or blue)");
+            "cal.yaml:2:3: error: unknown colour class 'purple' (expected orange, green, white, yellow, blue or none)");
 }
 
 TEST(CalibrationErrors, ValueOutOfRange) {
@@ -31,7 +31,7 @@ TEST(CalibrationErrors, NotANumber) {
 
 TEST(CalibrationErrors, EmptyBoxRange) {
   EXPECT_EQ(first_error("classes:\n  blue:\n    boxes:\n      - {y: [200, 100]}\n"),
-            "cal.yaml:4:15: error: box range y [200, 100] is empty (min > max)");
+            "cal.yaml:4:13: error: box range y [200, 100] is empty (min > max)");
 }
 
 TEST(CalibrationErrors, UnknownKey) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <chrono>
 
 #include "primitives/perception/colour_table.hpp"
@@ -71,7 +73,50 @@ TEST(ColourTable, SimCalibrationClassifiesTheNominalColours) {
   EXPECT_EQ(cls(testing::blue()), ColourClass::Blue);
   EXPECT_EQ(cls(testing::sky()), ColourClass::None);
   // A shaded ball (70 % brightness) is still orange.
-  EXPECT_EQ(cls(rgb_to_yuv({178, 84, 0})), ColourClass::Orange);
+  EXPECT_EQ(cls(rgb_to_yuv({178, 77, 0})), ColourClass::Orange);
+}
+
+// calibration/sim.yaml must follow the simulator's colours: every rendered class colour, at
+// the lighting gains the simulator may use and with its noise, maps to its class; the other
+// rendered colours (wall, robots, red team band) map to no ball or goal class.
+TEST(ColourTable, SimCalibrationMatchesThePlatformColours) {
+  const std::string cfg = std::string(ACTIVA_SOURCE_DIR) + "/platform/config/sim_default.yaml";
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(cfg);
+  } catch (const YAML::Exception& e) {
+    GTEST_SKIP() << cfg << " not readable: " << e.what();
+  }
+  const YAML::Node& colours = root["colours"];
+  if (!colours) GTEST_SKIP() << cfg << " has no colours";
+  Diagnostics d;
+  auto cal = load_calibration_file(testing::sim_calibration(), d);
+  ASSERT_TRUE(cal);
+  ColourTable t;
+  t.build(*cal);
+  auto rgb = [&](const char* key) {
+    const YAML::Node& c = colours[key];
+    return Rgb{c[0].as<std::uint8_t>(), c[1].as<std::uint8_t>(), c[2].as<std::uint8_t>()};
+  };
+  const std::pair<const char*, ColourClass> expected[] = {{"ball", ColourClass::Orange},
+                                                          {"carpet", ColourClass::Green},
+                                                          {"line", ColourClass::White},
+                                                          {"yellow", ColourClass::Yellow},
+                                                          {"sky_blue", ColourClass::Blue}};
+  for (double gain : {0.6, 0.8, 1.0, 1.2}) {
+    auto shade = [&](Rgb c, int dy, int du, int dv) {
+      const Yuv y = rgb_to_yuv(c);
+      return t.classify(clamp_byte(y.y * gain + dy), clamp_byte(128 + (y.u - 128) * gain + du),
+                        clamp_byte(128 + (y.v - 128) * gain + dv));
+    };
+    for (const auto& [key, cls] : expected) {
+      for (int n : {-6, 0, 6}) EXPECT_EQ(shade(rgb(key), n, -n, n), cls) << key << " gain " << gain << " noise " << n;
+    }
+    for (const char* key : {"wall", "robot_shade", "team_red", "team_blue"}) {
+      const ColourClass c = shade(rgb(key), 0, 0, 0);
+      EXPECT_TRUE(c == ColourClass::None || c == ColourClass::White) << key << " gain " << gain << " -> " << name(c);
+    }
+  }
 }
 
 TEST(ColourTable, BuildsWithinFiftyMilliseconds) {

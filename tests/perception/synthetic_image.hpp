@@ -36,12 +36,12 @@ struct SyntheticImage {
   }
 };
 
-// The nominal colours of calibration/sim.yaml.
-inline Yuv orange() { return rgb_to_yuv({255, 120, 0}); }
-inline Yuv green() { return rgb_to_yuv({30, 140, 50}); }
-inline Yuv white() { return rgb_to_yuv({240, 240, 240}); }
-inline Yuv yellow() { return rgb_to_yuv({240, 220, 30}); }
-inline Yuv blue() { return rgb_to_yuv({60, 160, 230}); }
+// The simulator's colours (platform/config/sim_default.yaml), which calibration/sim.yaml knows.
+inline Yuv orange() { return rgb_to_yuv({255, 110, 0}); }
+inline Yuv green() { return rgb_to_yuv({40, 140, 40}); }
+inline Yuv white() { return rgb_to_yuv({250, 250, 250}); }
+inline Yuv yellow() { return rgb_to_yuv({230, 210, 20}); }
+inline Yuv blue() { return rgb_to_yuv({40, 170, 240}); }
 inline Yuv sky() { return {40, 128, 128}; }  // dark, unclassified background
 
 inline std::string sim_calibration() { return std::string(ACTIVA_SOURCE_DIR) + "/primitives/perception/calibration/sim.yaml"; }
