@@ -74,6 +74,7 @@ bool BehaviorLibrary::apply(Staged& s) {
     engine_.add(std::move(c));
     components_[raw->name()] = raw;
   }
+  for (auto& p : s.programs) components_.at(p->component)->adopt_ports(*p);
   Diagnostics link_diags;
   for (auto& p : s.programs)
     if (!p->link(engine_, link_diags)) return false;  // cannot happen for a checked set

@@ -11,19 +11,27 @@ namespace activa {
 
 FsmComponent::FsmComponent(std::shared_ptr<FsmProgram> program)
     : Component(program->component, program->rate_hz), program_(std::move(program)) {
-  declare_ports(nullptr);
+  declare_ports(*program_, nullptr);
 }
 
-void FsmComponent::declare_ports(const std::vector<double>* keep) {
+void FsmComponent::adopt_ports(const FsmProgram& program) {
+  std::vector<double> params;
+  for (std::size_t i = 0; i < inputs().size(); ++i) params.push_back(input(static_cast<int>(i)));
+  declare_ports(program, &params);
+}
+
+
+void FsmComponent::declare_ports(const FsmProgram& program, const std::vector<double>* keep) {
   // Params keep their current values by name across a reload: a parent's modulation stays.
   std::vector<std::pair<std::string, double>> old;
   if (keep)
     for (std::size_t i = 0; i < inputs().size(); ++i) old.emplace_back(inputs()[i].name, (*keep)[i]);
   clear_ports();
-  for (const auto& p : program_->params) declare_input(p);
-  for (const auto& o : program_->outputs) declare_output(o);
+  for (const auto& p : program.params) declare_input(p);
+  for (const auto& o : program.outputs) declare_output(o);
   for (const auto& [name, v] : old)
     if (const int i = input_index(name); i >= 0) set_input(i, v);
+  ports_of_ = &program;
   state_out_ = output_index("state");
   state_time_out_ = output_index("state_time");
 }
@@ -270,9 +278,7 @@ void FsmComponent::step(const Context& ctx) {
 std::shared_ptr<FsmProgram> FsmComponent::swap(std::shared_ptr<FsmProgram> program) {
   std::shared_ptr<FsmProgram> old = std::move(program_);
   program_ = std::move(program);
-  std::vector<double> params;
-  for (std::size_t i = 0; i < inputs().size(); ++i) params.push_back(input(static_cast<int>(i)));
-  declare_ports(&params);
+  if (ports_of_ != program_.get()) adopt_ports(*program_);  // the caller did not: do it now
   set_default_rate(program_->rate_hz);
   if (!active()) {
     state_ = -1;

@@ -20,6 +20,9 @@ class FsmComponent : public Component {
   // Swaps in a recompiled program (linked to this engine) at a cycle boundary. The current
   // state is kept, with its time, if it still exists; components active in both the old and
   // the new state keep running untouched; only the difference is started or stopped.
+  // Two steps, so that every program of a reloaded set can be linked against the new ports of
+  // all the others: first adopt_ports() on each component, then link, then swap().
+  void adopt_ports(const FsmProgram& program);
   // Returns the old program, so its Lua state can be closed off the control loop.
   std::shared_ptr<FsmProgram> swap(std::shared_ptr<FsmProgram> program);
 
@@ -33,7 +36,7 @@ class FsmComponent : public Component {
   void step(const Context& ctx) override;
 
  private:
-  void declare_ports(const std::vector<double>* keep_params);
+  void declare_ports(const FsmProgram& program, const std::vector<double>* keep_params);
   void bind(const Context& ctx);
   void bind_state(const Context& ctx);
   bool guard(const FsmProgram::Expr& e, const Context& ctx);
@@ -50,6 +53,7 @@ class FsmComponent : public Component {
   Nanos entered_at_ = 0;
   std::vector<Nanos> hold_any_, hold_state_;  // since when each held guard has been true, -1 if not
   int state_out_ = -1, state_time_out_ = -1;
+  const FsmProgram* ports_of_ = nullptr;  // the program whose ports are declared
   std::string error_;  // reused buffer for Lua error messages
 };
 

@@ -160,9 +160,8 @@ std::string LuaSandbox::run_chunk(std::string_view code, const std::string& file
 }
 
 int LuaSandbox::compile_expression(std::string_view expr, const std::string& file, int line, std::string& error) {
-  std::string src = padded(expr, line, "return (");
-  // A newline before the closing parenthesis keeps a trailing "-- comment" from eating it.
-  src += "\n)";
+  // `return` must be the last statement, so "1; os.exit()" cannot ride along.
+  const std::string src = padded(expr, line, "return ");
   if (!load(L_, src, file, env_ref_, error)) return -1;
   return luaL_ref(L_, LUA_REGISTRYINDEX);
 }

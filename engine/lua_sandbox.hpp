@@ -36,7 +36,7 @@ class LuaSandbox {
   // file line numbers. Returns an empty string or the error message "line: message".
   std::string run_chunk(std::string_view code, const std::string& file, int line);
 
-  // Compiles `return (expr)` as a function of the environment; returns its registry ref or -1
+  // Compiles `return expr` as a function of the environment; returns its registry ref or -1
   // with `error` set ("line: message").
   int compile_expression(std::string_view expr, const std::string& file, int line, std::string& error);
 

@@ -94,7 +94,7 @@ TEST(Render, GoalPostsHaveTheirColours) {
   const auto sky = rgb_to_yuv(sim->setup().sim.colours.sky_blue);
   EXPECT_TRUE(near(pixel(*f, int(px.x()), int(px.y())), sky, 3));
   // Carpet below, in front of the robot.
-  ASSERT_TRUE(cam.project(Eigen::Vector3d(1.5, -0.3, 0.0), px));
+  ASSERT_TRUE(cam.project(Eigen::Vector3d(1.8, -0.3, 0.0), px));
   ASSERT_TRUE(cam.in_image(px)) << px.transpose();
   EXPECT_TRUE(near(pixel(*f, int(px.x()), int(px.y())), rgb_to_yuv(sim->setup().sim.colours.carpet), 3));
   // The goal line, between the posts.

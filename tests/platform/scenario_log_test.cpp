@@ -8,6 +8,7 @@
 #include "platform/event_log.hpp"
 #include "platform/replay.hpp"
 #include "platform/scenario.hpp"
+#include "platform/sim/run_scenario.hpp"
 #include "sim_fixture.hpp"
 
 namespace activa::platform {
@@ -84,7 +85,7 @@ std::string run_logged(const std::string& scenario_text, std::uint64_t seed_over
   for (int i = 0; i < 1000; ++i) {
     (*sim.value)->step(0.01);
     if (i == 100) r.select_camera(CameraId::Top);
-    if (i == 700) r.play(motion("getup_front.mov", (*sim.value)->setup().robot));
+    if (i == 500) r.play(motion("getup_front.mov", (*sim.value)->setup().robot));
   }
   return out.str();
 }
@@ -122,7 +123,9 @@ TEST(EventLog, GoalsAndKicksAreLogged) {
   sim->robot().play(motion("kick_front_right.mov", sim->setup().robot));
   run(*sim, 5.0);
   const std::string s = out.str();
-  EXPECT_NE(s.find("\"type\":\"kick\",\"leg\":\"right\""), std::string::npos) << s.substr(0, 400);
+  // Fields follow the type in key order.
+  EXPECT_NE(s.find("\"type\":\"kick\",\"direction_deg\":"), std::string::npos) << s.substr(0, 400);
+  EXPECT_NE(s.find("\"leg\":\"right\""), std::string::npos);
   EXPECT_NE(s.find("\"type\":\"goal\",\"goal\":\"sky_blue\""), std::string::npos);
 }
 
@@ -139,6 +142,55 @@ TEST(Replay, WritesPngFrames) {
   EXPECT_GT(std::filesystem::file_size(path), 1000u);
   std::filesystem::remove(path);
   EXPECT_FALSE(replay.write_frame("/nonexistent/dir/x.png"));
+}
+
+}  // namespace
+}  // namespace activa::platform
+
+namespace activa::platform {
+namespace {
+
+TEST(RunScenario, WritesLogReplayAndFrames) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "activa_run_test";
+  fs::remove_all(dir);
+  auto s = load_scenario(platform_dir() + "/scenarios/push_and_obstacle.yaml");
+  ASSERT_TRUE(s.ok()) << s.message();
+  s.value->duration = 35;
+  sim::RunOptions o;
+  o.log_path = (dir / "run.jsonl").string();
+  o.replay_dir = (dir / "replay").string();
+  o.replay_every = 10;
+  o.summary_png = (dir / "summary.png").string();
+  o.frames_dir = (dir / "frames").string();
+  o.frames_every = 10;
+  fs::create_directories(dir);
+  int calls = 0;
+  auto r = sim::run_scenario(*s.value, o, [&](sim::Simulator& sim, EventLog* log) {
+    if (calls++ == 0) {
+      sim.robot().walk(WalkCommand{1, 0, 0});
+      log->log("transition", {{"to", "Walk"}});
+    }
+  });
+  ASSERT_TRUE(r.ok()) << r.message();
+  EXPECT_EQ(calls, 3500);
+  EXPECT_NEAR(r.value->sim_time, 35.0, 1e-6);
+  EXPECT_EQ(r.value->written.size(), 3u + 3u + 1u);
+  EXPECT_TRUE(fs::exists(dir / "replay" / "replay_0002.png"));
+  EXPECT_TRUE(fs::exists(dir / "frames" / "camera_0000.png"));
+  std::ifstream in(o.log_path);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first.rfind("{\"t\":0.0,\"type\":\"scenario\"", 0), 0u) << first;
+  fs::remove_all(dir);
+}
+
+TEST(RunScenario, BadConfigPathIsADiagnostic) {
+  auto s = parse_scenario("robot_config: nowhere.yaml\n", "/tmp/s.yaml");
+  ASSERT_TRUE(s.ok());
+  auto r = sim::run_scenario(*s.value, sim::RunOptions{});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.errors[0], "/tmp/nowhere.yaml:1:1: error: cannot open file");
 }
 
 }  // namespace

@@ -1,0 +1,10 @@
+# The guard is not a Lua expression.
+component: BadLuaSyntax
+initial: A
+states:
+  A:
+    activate:
+      CheckSensor: {}
+    transitions:
+      - to: A
+        when: CheckSensor.x >

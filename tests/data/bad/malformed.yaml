@@ -1,0 +1,5 @@
+# Not YAML: the flow mapping is never closed.
+component: BadMalformed
+initial: A
+states:
+  A: {activate: {CheckSensor: {}}

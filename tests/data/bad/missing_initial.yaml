@@ -1,0 +1,4 @@
+# No initial: the machine would not know where to start.
+component: BadMissingInitial
+states:
+  A: {}
