@@ -8,12 +8,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <optional>
-#include <regex>
 #include <sstream>
 
 // Without this a malformed schema makes valijson print and abort().
@@ -75,50 +76,86 @@ std::string pointer_token(const std::string& s) {
   return out;
 }
 
-// YAML 1.2 core, restricted to what the parser accepts as a number (decimal only: no 0x, .inf).
+// YAML 1.2 core, restricted to what the parser accepts as a number: decimal only (no 0x, and
+// no inf/nan, which from_chars would take). Hand-written: std::regex costs microseconds a scalar.
 json plain_scalar(const std::string& s) {
   if (s == "true") return true;
   if (s == "false") return false;
-  static const std::regex integer(R"([-+]?[0-9]+)");
-  static const std::regex real(R"([-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?)");
-  if (std::regex_match(s, integer)) {
-    try {
-      return std::stoll(s);
-    } catch (const std::out_of_range&) {
-      return std::stod(s);
-    }
-  }
-  if (std::regex_match(s, real)) return std::stod(s);
-  return s;
+  if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos) return s;
+  const char* b = s.data();
+  const char* e = s.data() + s.size();
+  if (*b == '+') ++b;
+  double v = 0;
+  const auto r = std::from_chars(b, e, v);
+  if (r.ec != std::errc() || r.ptr != e) return s;
+  const bool integral = s.find_first_of(".eE") == std::string::npos && std::abs(v) < 9e15;
+  return integral ? json(static_cast<std::int64_t>(v)) : json(v);
 }
 
-json to_json(const YAML::Node& n, const std::string& ptr, Marks& marks, int depth) {
-  if (n.Mark().line >= 0) marks.value[ptr] = n.Mark();
-  if (depth > 64) return nullptr;  // aliases cannot recurse in yaml-cpp, but stay bounded anyway
-  switch (n.Type()) {
-    case YAML::NodeType::Scalar:
-      return n.Tag() == "?" ? plain_scalar(n.Scalar()) : json(n.Scalar());  // "!": quoted, a string
-    case YAML::NodeType::Sequence: {
-      json a = json::array();
-      for (std::size_t i = 0; i < n.size(); ++i) a.push_back(to_json(n[i], ptr + "/" + std::to_string(i), marks, depth + 1));
-      return a;
-    }
-    case YAML::NodeType::Map: {
-      json o = json::object();
-      for (const auto& kv : n) {
-        const std::string key = kv.first.Scalar();
-        if (o.contains(key)) continue;  // a duplicate: yaml-cpp keeps the first, the parser reports it
-        const std::string p = ptr + "/" + pointer_token(key);
-        marks.key[p] = kv.first.Mark();
-        o[key] = to_json(kv.second, p, marks, depth + 1);
-        if (!marks.value.count(p)) marks.value[p] = kv.first.Mark();  // an empty value: point at its key
-      }
-      return o;
-    }
-    default:
-      return nullptr;
+// yaml-cpp gives an empty (null) value the mark of the token after it, often on a later line.
+// An empty mapping value is reported at its key; an empty item of a block list at its "-".
+class Converter {
+ public:
+  Converter(const std::string& text, Marks& marks) : marks_(marks) {
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines_.push_back(line);
   }
-}
+
+  json run(const YAML::Node& n, const std::string& ptr, int depth) {
+    if (n.Mark().line >= 0 && !marks_.value.count(ptr)) marks_.value[ptr] = n.Mark();
+    if (depth > 64) return nullptr;  // yaml-cpp aliases cannot recurse, but stay bounded anyway
+    switch (n.Type()) {
+      case YAML::NodeType::Scalar:
+        return n.Tag() == "?" ? plain_scalar(n.Scalar()) : json(n.Scalar());  // "!": quoted, a string
+      case YAML::NodeType::Sequence: {
+        json a = json::array();
+        const bool block = n.Style() != YAML::EmitterStyle::Flow;
+        int dash = n.Mark().line - 1;
+        for (std::size_t i = 0; i < n.size(); ++i) {
+          const std::string p = ptr + "/" + std::to_string(i);
+          if (block) dash = next_dash(dash + 1, n.Mark());
+          if (block && dash >= 0 && n[i].IsNull()) {
+            YAML::Mark m = n.Mark();
+            m.line = dash;
+            marks_.value[p] = m;
+          }
+          a.push_back(run(n[i], p, depth + 1));
+        }
+        return a;
+      }
+      case YAML::NodeType::Map: {
+        json o = json::object();
+        for (const auto& kv : n) {
+          const std::string key = kv.first.Scalar();
+          if (o.contains(key)) continue;  // a duplicate: yaml-cpp keeps the first, the parser reports it
+          const std::string p = ptr + "/" + pointer_token(key);
+          marks_.key[p] = kv.first.Mark();
+          if (kv.second.IsNull()) marks_.value[p] = kv.first.Mark();
+          o[key] = run(kv.second, p, depth + 1);
+        }
+        return o;
+      }
+      default:
+        return nullptr;
+    }
+  }
+
+ private:
+  // The first line from `from` (0-based) with a list item's "-" in the list's column; -1 if none.
+  int next_dash(int from, const YAML::Mark& list) const {
+    const auto col = static_cast<std::size_t>(list.column);
+    for (auto l = static_cast<std::size_t>(std::max(from, 0)); l < lines_.size(); ++l) {
+      const std::string& s = lines_[l];
+      if (s.size() > col && s[col] == '-' && (s.size() == col + 1 || s[col + 1] == ' ' || s[col + 1] == '\t') &&
+          (s.find_first_not_of(' ') >= col || l == static_cast<std::size_t>(list.line)))
+        return static_cast<int>(l);
+    }
+    return -1;
+  }
+
+  Marks& marks_;
+  std::vector<std::string> lines_;
+};
 
 // ---- Reading the schema and the instance along a valijson error context. ----
 
@@ -348,13 +385,20 @@ void validate_behavior_schema(const std::string& yaml_text, const std::string& f
   } catch (const YAML::Exception&) {
     return;  // the parser reports syntax errors, with their position
   }
+  validate_behavior_schema(root, yaml_text, file, diags);
+}
+
+void validate_behavior_schema(const YAML::Node& root, const std::string& yaml_text, const std::string& file,
+                              Diagnostics& diags) {
   const LoadedSchema& schema = loaded_schema();
   if (!schema.error.empty()) {
-    diags.push_back(error_at({file, 0, 0}, schema.error));
+    // A warning: the parser still checks the structure, and a robot whose binary was copied
+    // without the source tree must still load its behaviours.
+    diags.push_back(warning_at({file, 0, 0}, schema.error + " (schema checks skipped)"));
     return;
   }
   Marks marks;
-  const json instance = to_json(root, "", marks, 0);
+  const json instance = Converter(yaml_text, marks).run(root, "", 0);
   valijson::Validator validator;
   valijson::ValidationResults results;
   valijson::adapters::NlohmannJsonAdapter target(instance);

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <functional>
 
 #include "engine/schema_check.hpp"
 #include "tests/checker/check_helpers.hpp"
@@ -32,10 +33,13 @@ TEST(Schema, IsDraft07AndEveryPropertyExplainsItself) {
   // Editors show these descriptions as hover help and completion details.
   std::function<void(const nlohmann::json&, const std::string&)> walk = [&](const nlohmann::json& j, const std::string& at) {
     if (!j.is_object()) return;
-    if (j.contains("properties"))
-      for (const auto& [k, v] : j["properties"].items())
+    if (j.contains("properties")) {
+      for (const auto& [k, v] : j["properties"].items()) {
         EXPECT_TRUE(v.contains("description") || v.contains("$ref")) << at << "/properties/" << k;
-    for (const auto& [k, v] : j.items()) walk(v, at + "/" + k);
+      }
+    }
+    for (const auto& [k, v] : j.items())
+      if (k != "if") walk(v, at + "/" + k);  // an if: is a test, not a place a user writes
   };
   walk(s, "");
 }
@@ -65,12 +69,12 @@ TEST(Schema, RangesNameTheKey) {
   EXPECT_EQ(only(schema_of(head + "rate_hz: 0\nstates: {A: {}}\n")),
             "s.yaml:3:10: error: rate_hz must be greater than 0, not a number (0)");
   EXPECT_EQ(only(schema_of(head + "states:\n  A:\n    transitions:\n      - {to: A, when: \"true\", for: -1}\n")),
-            "s.yaml:6:40: error: states.A.transitions[0].for must be at least 0, not a number (-1)");
+            "s.yaml:6:36: error: states.A.transitions[0].for must be at least 0, not a number (-1)");
 }
 
 TEST(Schema, EnumsListTheChoices) {
   EXPECT_EQ(only(schema_of(head + "params:\n  gain: {type: colour}\nstates: {A: {}}\n")),
-            "s.yaml:4:17: error: params.gain.type must be number, bool or enum, not a string ('colour')");
+            "s.yaml:4:16: error: params.gain.type must be number, bool or enum, not a string ('colour')");
   EXPECT_EQ(only(schema_of(head + "states:\n  A:\n    activate:\n      X: {$role: boss}\n")),
             "s.yaml:6:18: error: states.A.activate.X.$role must be provider or modulated, not a string ('boss')");
 }
@@ -94,7 +98,15 @@ TEST(Schema, PositionsCountFromTheModelineComment) {
   const std::string text = "# yaml-language-server: $schema=../schemas/behavior.schema.json\n" + head +
                            "states:\n  A:\n    activate:\n      X: {speed: [1]}\n";
   EXPECT_EQ(only(schema_of(text)),
-            "s.yaml:7:17: error: states.A.activate.X.speed must be a number, true/false or a string, not a list");
+            "s.yaml:7:18: error: states.A.activate.X.speed must be a number, true/false or a string, not a list");
+}
+
+// yaml-cpp marks an empty value with the position of the next token, often a later line.
+TEST(Schema, EmptyValuesAreReportedWhereTheyAre) {
+  EXPECT_EQ(only(schema_of(head + "states:\n  A:\n    transitions:\n      - to: A\n        when: \"true\"\n        for:\n  B: {}\n")),
+            "s.yaml:8:9: error: states.A.transitions[0].for must be a number, not empty");
+  EXPECT_EQ(only(schema_of(head + "states:\n  A:\n    transitions:\n      - {to: A, when: \"true\"}\n      -\n      - {to: A, when: \"true\"}\n")),
+            "s.yaml:7:7: error: states.A.transitions[1] must be a mapping, not empty");
 }
 
 TEST(Schema, SyntaxErrorsAreLeftToTheParser) {
