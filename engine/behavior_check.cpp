@@ -10,6 +10,8 @@
 #include "engine/catalogue.hpp"
 #include "engine/schema_check.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 namespace activa {
 
 namespace fs = std::filesystem;
@@ -84,21 +86,40 @@ void check_reachable(const BehaviorDef& b, Diagnostics& d) {
 
 }  // namespace
 
-CheckedSet check_behaviors(const std::vector<SourceFile>& files, const Catalogue& base, bool schema) {
+ParsedFile parse_file(const SourceFile& f, bool schema) {
+  ParsedFile out;
+  out.path = f.path;
+  out.hash = std::hash<std::string>{}(f.text);
+  Diagnostics& d = out.diagnostics;
+  YAML::Node root;
+  try {
+    root = YAML::Load(f.text);
+  } catch (const YAML::Exception& e) {
+    d.push_back(error_at({f.path, e.mark.line + 1, e.mark.column + 1}, e.msg));
+    out.def.file = f.path;
+    return out;
+  }
+  if (schema) validate_behavior_schema(root, f.text, f.path, d);
+  const std::size_t schema_count = d.size();
+  // The parser reports some structural problems the schema found, in its own words: keep the
+  // schema's, but always the duplicate keys, which a schema cannot see.
+  Diagnostics parse_diags;
+  out.def = parse_behavior(root, f.text, f.path, parse_diags);
+  for (auto& pd : parse_diags) {
+    const bool dup = pd.message.find("duplicate key") == std::string::npos &&
+                     std::any_of(d.begin(), d.begin() + static_cast<long>(schema_count),
+                                 [&](const Diagnostic& x) { return x.where.line == pd.where.line; });
+    if (!dup) d.push_back(std::move(pd));
+  }
+  return out;
+}
+
+CheckedSet check_parsed(const std::vector<const ParsedFile*>& files, const Catalogue& base) {
   CheckedSet out;
   Diagnostics& d = out.diagnostics;
-  for (const auto& f : files) {
-    const std::size_t before = d.size();
-    if (schema) validate_behavior_schema(f.text, f.path, d);
-    // The parser reports the same structural problems in its own words; keep one of each.
-    Diagnostics parse_diags;
-    out.defs.push_back(parse_behavior(f.text, f.path, parse_diags));
-    for (auto& pd : parse_diags) {
-      const bool dup = pd.message.find("duplicate key") == std::string::npos &&
-                       std::any_of(d.begin() + static_cast<long>(before), d.end(),
-                                   [&](const Diagnostic& x) { return x.where.line == pd.where.line; });
-      if (!dup) d.push_back(std::move(pd));
-    }
+  for (const ParsedFile* f : files) {
+    out.defs.push_back(f->def);
+    d.insert(d.end(), f->diagnostics.begin(), f->diagnostics.end());
   }
   check_names(out.defs, base, d);
   check_cycles(out.defs, d);
@@ -115,6 +136,14 @@ CheckedSet check_behaviors(const std::vector<SourceFile>& files, const Catalogue
   sort_diagnostics(d);
   if (!compiled || has_errors(d)) out.programs.assign(out.programs.size(), nullptr);
   return out;
+}
+
+CheckedSet check_behaviors(const std::vector<SourceFile>& files, const Catalogue& base, bool schema) {
+  std::vector<ParsedFile> parsed;
+  for (const auto& f : files) parsed.push_back(parse_file(f, schema));
+  std::vector<const ParsedFile*> ptrs;
+  for (const auto& p : parsed) ptrs.push_back(&p);
+  return check_parsed(ptrs, base);
 }
 
 std::vector<SourceFile> read_behavior_files(const std::vector<std::string>& paths, Diagnostics& diags) {

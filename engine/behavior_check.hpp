@@ -21,6 +21,16 @@ struct SourceFile {
   std::string text;
 };
 
+// One file read and parsed: schema and structural diagnostics. Depends on nothing but its
+// text, so a reload reuses it for every file whose text did not change.
+struct ParsedFile {
+  std::string path;
+  std::size_t hash = 0;  // of the text
+  BehaviorDef def;
+  Diagnostics diagnostics;
+};
+ParsedFile parse_file(const SourceFile& file, bool schema = true);
+
 struct CheckedSet {
   std::vector<BehaviorDef> defs;                       // one per file, in input order
   std::vector<std::shared_ptr<FsmProgram>> programs;  // one per file; all null if any error
@@ -34,6 +44,8 @@ CheckedSet check_behaviors(const std::vector<SourceFile>& files, const Catalogue
 inline CheckedSet check_behaviors(const std::vector<SourceFile>& files) {
   return check_behaviors(files, Catalogue::registered());
 }
+// The set checks and compilation over files parsed already.
+CheckedSet check_parsed(const std::vector<const ParsedFile*>& files, const Catalogue& base);
 
 // Files given as paths or folders (every *.yaml inside), read from disk.
 std::vector<SourceFile> read_behavior_files(const std::vector<std::string>& paths, Diagnostics& diags);

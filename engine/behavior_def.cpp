@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
+#include <cmath>
 #include <set>
 
 namespace activa {
@@ -31,6 +32,7 @@ class Parser {
     const auto li = static_cast<std::size_t>(m.line - 1);
     if (li < lines_.size() && static_cast<std::size_t>(m.col - 1) < lines_[li].size()) {
       const char c = lines_[li][static_cast<std::size_t>(m.col - 1)];
+      if (c == '"' || c == '\'') m.col += 1;  // the text starts after the opening quote
       if ((c == '|' || c == '>') && li + 1 < lines_.size()) {
         const std::string& next = lines_[li + 1];
         m.line += 1;
@@ -71,6 +73,16 @@ class Parser {
     return true;
   }
 
+  // A name (component, state): a non-empty string.
+  bool name_of(const YAML::Node& n, const char* what, std::string& out) {
+    if (!string_of(n, what, out)) return false;
+    if (out.empty()) {
+      error(n, std::string(what) + " must not be empty");
+      return false;
+    }
+    return true;
+  }
+
   static bool plain(const YAML::Node& n) { return n.Tag() == "?"; }
 
   static bool number_text(const std::string& s, double& v) {
@@ -79,7 +91,7 @@ class Parser {
     const char* e = s.data() + s.size();
     if (*b == '+') ++b;
     auto r = std::from_chars(b, e, v);
-    return r.ec == std::errc() && r.ptr == e;
+    return r.ec == std::errc() && r.ptr == e && std::isfinite(v);  // "nan" would pass every range check
   }
 
   bool number_of(const YAML::Node& n, const char* what, double& out) {
@@ -191,9 +203,10 @@ class Parser {
     TransitionDef t;
     t.mark = mark(n);
     bool has_to = false, has_when = false;
+    if (n.IsNull()) error(t.mark, "empty transition: expected {to: <state>, when: <Lua guard>}");
     each(n, "a transition", [&](const std::string& k, const YAML::Node& kn, const YAML::Node& v) {
       if (k == "to") {
-        has_to = string_of(v, "to", t.to);
+        has_to = name_of(v, "to", t.to);
         t.to_mark = mark(v);
       } else if (k == "when") {
         has_when = string_of(v, "when", t.when);
@@ -204,8 +217,9 @@ class Parser {
         error(kn, "unknown key '" + k + "' in a transition (expected to, when, for)");
       }
     });
-    if (n.IsMap() && !has_to) error(n, "transition needs to: <state>");
-    if (n.IsMap() && !has_when) error(n, "transition needs when: <Lua guard>");
+    if (!n.IsMap()) return t;  // each() reported it
+    if (!has_to) error(n, "transition needs to: <state>");
+    if (!has_when) error(n, "transition needs when: <Lua guard>");
     return t;
   }
 
@@ -264,15 +278,21 @@ class Parser {
   }
 
   BehaviorDef run() {
-    BehaviorDef b;
-    b.file = file_;
     YAML::Node root;
     try {
       root = YAML::Load(text_);
     } catch (const YAML::Exception& e) {
       d_.push_back(error_at({file_, e.mark.line + 1, e.mark.column + 1}, e.msg));
+      BehaviorDef b;
+      b.file = file_;
       return b;
     }
+    return run(root);
+  }
+
+  BehaviorDef run(const YAML::Node& root) {
+    BehaviorDef b;
+    b.file = file_;
     if (!root.IsMap()) {
       d_.push_back(error_at({file_, 1, 1}, "a behaviour file is a mapping with component:, initial: and states:"));
       return b;
@@ -280,7 +300,7 @@ class Parser {
     bool has_component = false, has_initial = false, has_states = false;
     each(root, "the file", [&](const std::string& k, const YAML::Node& kn, const YAML::Node& v) {
       if (k == "component") {
-        has_component = string_of(v, "component", b.component);
+        has_component = name_of(v, "component", b.component);
         b.component_mark = mark(v);
       } else if (k == "rate_hz") {
         if (number_of(v, "rate_hz", b.rate_hz) && b.rate_hz <= 0) error(v, "rate_hz must be positive");
@@ -299,7 +319,7 @@ class Parser {
         string_of(v, "lua", b.lua);
         b.lua_mark = text_mark(v);
       } else if (k == "initial") {
-        has_initial = string_of(v, "initial", b.initial);
+        has_initial = name_of(v, "initial", b.initial);
         b.initial_mark = mark(v);
       } else if (k == "any") {
         b.any = transitions(v);
@@ -342,6 +362,10 @@ int BehaviorDef::state_index(const std::string& name) const {
 
 BehaviorDef parse_behavior(const std::string& text, const std::string& file, Diagnostics& diags) {
   return Parser(text, file, diags).run();
+}
+
+BehaviorDef parse_behavior(const YAML::Node& root, const std::string& text, const std::string& file, Diagnostics& diags) {
+  return Parser(text, file, diags).run(root);
 }
 
 }  // namespace activa

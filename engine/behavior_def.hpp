@@ -11,6 +11,10 @@
 #include "engine/diagnostic.hpp"
 #include "engine/port.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace activa {
 
 // A value written in YAML: a constant or a Lua expression (decided against the target port:
@@ -81,5 +85,7 @@ struct BehaviorDef {
 // Parses YAML text; `file` is the name diagnostics carry. Structural problems (wrong types,
 // missing keys, duplicate keys) are reported here; meaning is checked by the checker.
 BehaviorDef parse_behavior(const std::string& text, const std::string& file, Diagnostics& diags);
+// The same for a document already loaded from `text` (the text is needed for positions).
+BehaviorDef parse_behavior(const YAML::Node& root, const std::string& text, const std::string& file, Diagnostics& diags);
 
 }  // namespace activa

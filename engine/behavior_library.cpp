@@ -49,7 +49,14 @@ Diagnostics BehaviorLibrary::stage(bool initial) {
   std::map<std::string, std::size_t> content;
   for (const auto& f : files) content[f.path] = std::hash<std::string>{}(f.text);
   if (!initial && content == content_) return diags;  // saved without a change
-  CheckedSet set = check_behaviors(files, base_);
+  std::vector<const ParsedFile*> parsed;
+  for (const auto& f : files) {
+    auto it = parsed_.find(f.path);
+    if (it == parsed_.end() || it->second.hash != content[f.path]) it = parsed_.insert_or_assign(f.path, parse_file(f)).first;
+    parsed.push_back(&it->second);
+  }
+  for (auto it = parsed_.begin(); it != parsed_.end();) it = content.count(it->first) ? std::next(it) : parsed_.erase(it);
+  CheckedSet set = check_parsed(parsed, base_);
   diags.insert(diags.end(), set.diagnostics.begin(), set.diagnostics.end());
   sort_diagnostics(diags);
   if (has_errors(diags)) return diags;  // the running version stays

@@ -62,6 +62,7 @@ class BehaviorLibrary {
   std::vector<std::string> paths_;
   Catalogue base_;  // the engine's C++ components, read once on the loop thread
   std::map<std::string, std::size_t> content_;  // what runs (or is staged)
+  std::map<std::string, ParsedFile> parsed_;     // by path: reused while the text is the same
   std::mutex mutex_;
   std::unique_ptr<Staged> staged_;
   std::vector<std::shared_ptr<FsmProgram>> retired_;  // closed off the loop, by the next reload

@@ -61,15 +61,19 @@ void FsmComponent::report(const FsmProgram::Expr& e, const std::string& what, co
 
 void FsmComponent::bind_state(const Context& ctx) {
   const FsmProgram& p = *program_;
+  if (!p.reads_state && !p.reads_state_time) return;
   lua_State* L = p.lua->state();
   lua_rawgeti(L, LUA_REGISTRYINDEX, p.lua->env_ref());
-  lua_rawgeti(L, LUA_REGISTRYINDEX, p.state_key_ref);
-  const std::string& name = state_name();
-  lua_pushlstring(L, name.data(), name.size());
-  lua_rawset(L, -3);
-  lua_rawgeti(L, LUA_REGISTRYINDEX, p.state_time_key_ref);
-  lua_pushnumber(L, nanos_to_seconds(ctx.now() - entered_at_));
-  lua_rawset(L, -3);
+  if (p.reads_state) {
+    lua_rawgeti(L, LUA_REGISTRYINDEX, p.state_key_ref);
+    lua_rawgeti(L, LUA_REGISTRYINDEX, p.state_name_refs[static_cast<std::size_t>(state_)]);
+    lua_rawset(L, -3);
+  }
+  if (p.reads_state_time) {
+    lua_rawgeti(L, LUA_REGISTRYINDEX, p.state_time_key_ref);
+    lua_pushnumber(L, nanos_to_seconds(ctx.now() - entered_at_));
+    lua_rawset(L, -3);
+  }
   lua_pop(L, 1);
 }
 
@@ -106,13 +110,16 @@ void FsmComponent::bind(const Context& ctx) {
     lua_rawset(L, -3);
     lua_pop(L, 1);
   }
-  lua_rawgeti(L, LUA_REGISTRYINDEX, p.params_ref);
-  for (std::size_t i = 0; i < p.param_key_refs.size(); ++i) {
-    lua_rawgeti(L, LUA_REGISTRYINDEX, p.param_key_refs[i]);
-    push_port(L, inputs()[i], input(static_cast<int>(i)));
-    lua_rawset(L, -3);
+  if (!p.param_key_refs.empty()) {
+    lua_rawgeti(L, LUA_REGISTRYINDEX, p.params_ref);
+    for (std::size_t i = 0; i < p.param_key_refs.size(); ++i) {
+      if (!p.reads_param[i]) continue;
+      lua_rawgeti(L, LUA_REGISTRYINDEX, p.param_key_refs[i]);
+      push_port(L, inputs()[i], input(static_cast<int>(i)));
+      lua_rawset(L, -3);
+    }
+    lua_pop(L, 1);
   }
-  lua_pop(L, 1);
   bind_state(ctx);
 }
 
@@ -236,7 +243,7 @@ void FsmComponent::step(const Context& ctx) {
   bool fired = false;
   for (std::size_t i = 0; i < p.any.size() && !fired; ++i) {
     const auto& t = p.any[i];
-    if (t.to == state_) {
+    if (t.to == state_ || t.to < 0) {
       hold_any_[i] = -1;
       continue;  // already there: an any-transition does not re-enter its own target
     }
@@ -247,7 +254,7 @@ void FsmComponent::step(const Context& ctx) {
   }
   const auto& trans = p.states[static_cast<std::size_t>(state_)].transitions;
   for (std::size_t i = 0; i < trans.size() && !fired; ++i)
-    if (fires(trans[i], hold_state_[i], ctx)) {
+    if (trans[i].to >= 0 && fires(trans[i], hold_state_[i], ctx)) {
       enter(trans[i].to, ctx);
       fired = true;
     }

@@ -58,6 +58,7 @@ class Compiler {
     p.component = def_.component;
     p.rate_hz = def_.rate_hz;
     for (const auto& pd : def_.params) p.params.push_back(pd.spec);
+    p.reads_param.assign(p.params.size(), false);
     for (const auto& o : def_.outputs) p.outputs.push_back(o.spec);
     p.outputs.push_back(state_output_spec(def_));
     p.outputs.push_back(state_time_output_spec());
@@ -67,6 +68,11 @@ class Compiler {
       if (!err.empty()) lua_error_at(def_.lua_mark, err, "in lua:");
     }
     collect_globals();
+    // Helper functions may read state, state_time and params where no expression shows it.
+    if (!def_.lua.empty()) {
+      p.reads_state = p.reads_state_time = true;
+      p.reads_param.assign(p.params.size(), true);
+    }
 
     std::vector<std::string> all_activated;
     for (const auto& s : def_.states)
@@ -96,7 +102,8 @@ class Compiler {
       for (const auto& t : s.transitions) st.transitions.push_back(transition(t, visible, "state '" + s.name + "'"));
       p.states.push_back(std::move(st));
     }
-    for (const auto& o : def_.outputs) p.output_exprs.push_back(expression(o.expr, o.expr_mark, visible_anywhere, "outputs"));
+    for (const auto& o : def_.outputs)  // an output without value: was reported by the parser
+      p.output_exprs.push_back(o.expr.empty() ? FsmProgram::Expr{} : expression(o.expr, o.expr_mark, visible_anywhere, "outputs"));
     make_tables();
     return count_errors() == errors_before ? p_ : nullptr;
   }
@@ -148,12 +155,19 @@ class Compiler {
     for (const auto& r : lua_references(text)) {
       const SourceMark at = at_offset(m, text, r.offset);
       if (r.name == "params") {
-        if (r.field.empty()) continue;
-        const bool known = std::any_of(def_.params.begin(), def_.params.end(), [&](const auto& pd) { return pd.spec.name == r.field; });
+        if (r.field.empty()) {
+          std::fill(p_->reads_param.begin(), p_->reads_param.end(), true);  // the whole table
+          continue;
+        }
+        bool known = false;
+        for (std::size_t i = 0; i < def_.params.size(); ++i)
+          if (def_.params[i].spec.name == r.field) known = p_->reads_param[i] = true;
         if (!known)
           d_.push_back(error_at(at, "unknown param '" + r.field + "' (params: " + join(p_->params) + ")"));
         continue;
       }
+      p_->reads_state = p_->reads_state || r.name == "state";
+      p_->reads_state_time = p_->reads_state_time || r.name == "state_time";
       if (globals_.count(r.name)) continue;
       const ComponentInfo* c = cat_.find(r.name);
       if (!c) {
@@ -193,7 +207,7 @@ class Compiler {
     FsmProgram::Transition out;
     out.to = def_.state_index(t.to);
     out.hold = t.hold;
-    if (out.to < 0 && !t.to.empty())
+    if (out.to < 0 && !t.to.empty())  // an empty target was reported by the parser
       d_.push_back(error_at(t.to_mark, "transition to undefined state '" + t.to + "'"));
     if (!t.when.empty() || t.when_mark.line > 0) out.guard = expression(t.when, t.when_mark, visible, "the guard of a transition in " + where);
     return out;
@@ -282,6 +296,7 @@ class Compiler {
     for (const auto& prm : p_->params) p_->param_key_refs.push_back(key_ref(prm.name));
     p_->state_key_ref = key_ref("state");
     p_->state_time_key_ref = key_ref("state_time");
+    for (const auto& st : p_->states) p_->state_name_refs.push_back(key_ref(st.name));
     lua_pop(L, 1);
   }
 

@@ -72,6 +72,10 @@ struct FsmProgram {
   int params_ref = -1;
   std::vector<int> param_key_refs;
   int state_key_ref = -1, state_time_key_ref = -1;
+  std::vector<int> state_name_refs;  // each state's name as a Lua string
+  // What the expressions read, so a step binds only that.
+  bool reads_state = false, reads_state_time = false;
+  std::vector<bool> reads_param;
   std::unique_ptr<LuaSandbox> lua;
 
   int state_index(const std::string& name) const;

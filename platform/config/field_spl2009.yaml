@@ -1,8 +1,8 @@
 # RoboCup SPL 2009 field. Metres. World frame: origin at the centre spot, +x towards the goal
 # our player attacks, +y to its left, z up.
 name: spl2009
-length: 6.0                  # between the goal lines (outer edges of the lines)
-width: 4.0                   # between the side lines
+length: 6.0                  # between the goal lines' centres
+width: 4.0                   # between the side lines' centres
 line_width: 0.05
 border: 0.7                  # carpet beyond the lines
 centre_circle_radius: 0.6    # outer radius
@@ -11,7 +11,7 @@ penalty_area:
   depth: 0.6
   width: 2.2
 goal:
-  width: 1.4                 # between the posts' inner edges... here: between post centres
+  width: 1.4                 # clear opening between the posts' inner edges
   height: 0.8
   depth: 0.4                 # the goal's back wall, for the ball to stop against
   post_diameter: 0.1

@@ -6,16 +6,18 @@ image:
   noise_sigma: 3.0           # per-pixel Gaussian noise, in 8-bit levels, on Y, U and V
   gain: 1.0                  # lighting: scales RGB (so Y, and U/V around 128)
 
-# Rendered colours as RGB 0..255. The YUV (BT.601 full range, as cv::COLOR_RGB2YUV;
+# Rendered colours as RGB 0..255. The YUV (BT.601 full range, JPEG-style YCbCr with U = Cb, V = Cr;
 # Y = .299R+.587G+.114B, U = 128+.564(B-Y), V = 128+.713(R-Y)) is what the frames carry
 # (before noise and gain):
-#   ball      RGB (255,110,  0) -> YUV (141,  49, 208)
+#   ball      RGB (255,110,  0) -> YUV (141,  49, 209)
 #   carpet    RGB ( 40,140, 40) -> YUV ( 99,  95,  86)
 #   line      RGB (250,250,250) -> YUV (250, 128, 128)
-#   yellow    RGB (230,210, 20) -> YUV (194,  29, 153)
-#   sky_blue  RGB ( 40,170,240) -> YUV (139, 185,  56)
-#   wall      RGB (140,130,150) -> YUV (135, 136, 124)
-# (Computed values are also printed by the test PlatformColours.DocumentedYuv.)
+#   yellow    RGB (230,210, 20) -> YUV (194,  30, 153)
+#   sky_blue  RGB ( 40,170,240) -> YUV (139, 185,  57)
+#   wall      RGB (140,130,150) -> YUV (135, 136, 131)
+# Every pair differs by >= 20 levels in some channel (> 6 sigma of the default noise);
+# U (Cb) and V (Cr) alone separate ball, carpet, yellow and sky-blue; Y separates line and wall.
+# (Printed and checked by the test Render.ColourClassesAreSeparableInYuv.)
 colours:
   ball: [255, 110, 0]
   carpet: [40, 140, 40]

@@ -24,7 +24,10 @@ enum class Team : std::uint8_t { Red, Blue };
 struct Body {
   Eigen::Vector3d pose = Eigen::Vector3d::Zero();  // x, y, theta in the world frame
   Eigen::Vector3d vel = Eigen::Vector3d::Zero();   // world-frame vx, vy, omega
-  double radius = 0.1;
+  double radius = 0.1;   // footprint circle for contacts
+  double height = 0.57;  // box drawn by the camera renderer
+  double width = 0.27;
+  double depth = 0.2;
   Team team = Team::Red;
   bool fallen = false;
 };

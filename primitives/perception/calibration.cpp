@@ -19,20 +19,24 @@ const std::pair<std::vector<std::pair<std::string, IntField>>, std::vector<std::
 detector_fields() {
   static const std::pair<std::vector<std::pair<std::string, IntField>>, std::vector<std::pair<std::string, RealField>>>
       fields = {
-          {{"horizon_min_run", &DetectorParams::horizon_min_run},
+          {{"horizon_window", &DetectorParams::horizon_window},
            {"ball_min_pixels", &DetectorParams::ball_min_pixels},
            {"goal_min_pixels", &DetectorParams::goal_min_pixels},
            {"goal_min_height", &DetectorParams::goal_min_height},
            {"any_ball_min_pixels", &DetectorParams::any_ball_min_pixels}},
-          {{"horizon_min_columns", &DetectorParams::horizon_min_columns},
+          {{"pixel_aspect", &DetectorParams::pixel_aspect},
+           {"horizon_fill", &DetectorParams::horizon_fill},
+           {"horizon_min_columns", &DetectorParams::horizon_min_columns},
            {"ball_min_density", &DetectorParams::ball_min_density},
            {"ball_max_aspect", &DetectorParams::ball_max_aspect},
            {"ball_horizon_margin", &DetectorParams::ball_horizon_margin},
            {"ball_max_fill", &DetectorParams::ball_max_fill},
+           {"ball_max_unknown_around", &DetectorParams::ball_max_unknown_around},
            {"goal_min_density", &DetectorParams::goal_min_density},
            {"goal_horizon_min", &DetectorParams::goal_horizon_min},
            {"goal_horizon_max", &DetectorParams::goal_horizon_max},
            {"goal_post_band", &DetectorParams::goal_post_band},
+           {"goal_posts_min_aspect", &DetectorParams::goal_posts_min_aspect},
            {"any_ball_min_density", &DetectorParams::any_ball_min_density},
            {"any_ball_max_density", &DetectorParams::any_ball_max_density},
            {"any_ball_max_aspect", &DetectorParams::any_ball_max_aspect}}};
@@ -215,9 +219,42 @@ struct Reader {
 
 }  // namespace
 
+bool parse_calibration_node(const YAML::Node& root, const std::string& file_name,
+                            const std::set<std::string>& extra_keys, bool classes_required, ColourCalibration& cal,
+                            Diagnostics& diags) {
+  Reader rd{file_name, diags};
+  std::set<std::string> keys = {"version", "classes", "detector"};
+  keys.insert(extra_keys.begin(), extra_keys.end());
+  if (!rd.check_map(root, extra_keys.empty() ? "calibration" : "file", keys)) return false;
+  if (const auto& v = root["version"]) rd.integer(v, 1, 1, "version");
+  const auto& classes = root["classes"];
+  if (!classes) {
+    if (classes_required) rd.error(root.Mark(), "missing key 'classes'");
+  } else if (!classes.IsMap()) {
+    rd.error(classes.Mark(), "classes must be a mapping of class name to colours");
+  } else {
+    std::set<std::string> seen;
+    for (const auto& kv : classes) {
+      const std::string cname = kv.first.Scalar();
+      const auto cls = parse_colour_class(cname);
+      if (!cls) {
+        rd.error(kv.first.Mark(), "unknown colour class '" + cname +
+                                      "' (expected orange, green, white, yellow, blue or none)");
+        continue;
+      }
+      if (!seen.insert(std::string(name(*cls))).second) {
+        rd.error(kv.first.Mark(), "colour class '" + cname + "' defined twice");
+        continue;
+      }
+      rd.parse_class(kv.second, cname, cal.classes[index(*cls)]);
+    }
+  }
+  if (const auto& d = root["detector"]) rd.parse_detector(d, cal.detector);
+  return rd.ok;
+}
+
 std::optional<ColourCalibration> parse_calibration(const std::string& yaml_text, const std::string& file_name,
                                                    Diagnostics& diags) {
-  Reader rd{file_name, diags};
   ColourCalibration cal;
   cal.source = file_name;
   try {
@@ -226,36 +263,11 @@ std::optional<ColourCalibration> parse_calibration(const std::string& yaml_text,
       diags.push_back({file_name, 0, 0, "empty calibration file"});
       return std::nullopt;
     }
-    if (!rd.check_map(root, "calibration", {"version", "classes", "detector"})) return std::nullopt;
-    if (const auto& v = root["version"]) rd.integer(v, 1, 1, "version");
-    const auto& classes = root["classes"];
-    if (!classes) {
-      rd.error(root.Mark(), "missing key 'classes'");
-    } else if (!classes.IsMap()) {
-      rd.error(classes.Mark(), "classes must be a mapping of class name to colours");
-    } else {
-      std::set<std::string> seen;
-      for (const auto& kv : classes) {
-        const std::string cname = kv.first.Scalar();
-        const auto cls = parse_colour_class(cname);
-        if (!cls || *cls == ColourClass::None) {
-          rd.error(kv.first.Mark(), "unknown colour class '" + cname +
-                                        "' (expected orange, green, white, yellow or blue)");
-          continue;
-        }
-        if (!seen.insert(std::string(name(*cls))).second) {
-          rd.error(kv.first.Mark(), "colour class '" + cname + "' defined twice");
-          continue;
-        }
-        rd.parse_class(kv.second, cname, cal.classes[index(*cls)]);
-      }
-    }
-    if (const auto& d = root["detector"]) rd.parse_detector(d, cal.detector);
+    if (!parse_calibration_node(root, file_name, {}, true, cal, diags)) return std::nullopt;
   } catch (const YAML::Exception& e) {
     diags.push_back({file_name, e.mark.line + 1, e.mark.column + 1, e.msg});
     return std::nullopt;
   }
-  if (!rd.ok) return std::nullopt;
   return cal;
 }
 
@@ -275,8 +287,9 @@ std::string format_calibration(const ColourCalibration& cal, const std::string& 
   std::istringstream hc(header_comment);
   for (std::string line; std::getline(hc, line);) o << "# " << line << "\n";
   o << "version: 1\nclasses:\n";
-  for (int i = 1; i < kColourClassCount; ++i) {
+  for (int i = 0; i < kColourClassCount; ++i) {
     const auto& c = cal.classes[i];
+    if (i == 0 && c.boxes.empty() && c.samples.empty()) continue;
     o << "  " << kColourClassNames[i] << ":\n";
     o << "    radius: " << c.radius << "\n";
     o << "    min_count: " << c.min_count << "\n";

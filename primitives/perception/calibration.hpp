@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,10 @@
 #include "primitives/perception/detector_params.hpp"
 #include "primitives/perception/diagnostic.hpp"
 #include "primitives/perception/yuv.hpp"
+
+namespace YAML {
+class Node;
+}
 
 namespace activa::perception {
 
@@ -43,6 +48,13 @@ struct ColourCalibration {
 std::optional<ColourCalibration> parse_calibration(const std::string& yaml_text, const std::string& file_name,
                                                    Diagnostics& diags);
 std::optional<ColourCalibration> load_calibration_file(const std::string& path, Diagnostics& diags);
+
+// The same on an already loaded YAML mapping, for files that embed calibration sections
+// (annotation files): `extra_keys` are allowed besides version/classes/detector. Returns false
+// (diagnostics appended) on any error.
+bool parse_calibration_node(const YAML::Node& root, const std::string& file_name,
+                            const std::set<std::string>& extra_keys, bool classes_required, ColourCalibration& cal,
+                            Diagnostics& diags);
 
 // Writes a calibration in the same format (used by calibrate_from_annotations).
 std::string format_calibration(const ColourCalibration& cal, const std::string& header_comment);

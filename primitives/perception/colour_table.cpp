@@ -8,22 +8,28 @@ namespace {
 
 constexpr std::uint32_t kBoxScore = std::numeric_limits<std::uint32_t>::max() / 2;
 
-// In-place box sum of radius r along one axis of the 64^3 grid (stride 4096, 64 or 1).
+// In-place box sum of radius r along one axis of the 64^3 grid. Viewing the grid as
+// [outer][64][stride], the prefix sums run along the middle index for `stride` lines at once,
+// so every pass reads memory contiguously (the y axis has stride 4096).
 void box_sum_axis(std::uint32_t* s, int stride, int r, std::vector<std::uint32_t>& prefix) {
   constexpr int n = ColourTable::kSide;
-  prefix.resize(n + 1);
-  // Every line along the axis: iterate the two other axes.
-  for (int a = 0; a < n * n; ++a) {
-    // Base offset of line a: decompose a over the two axes that are not `stride`.
-    int base = 0;
-    if (stride == n * n) base = a;                            // lines along y: a = (u, v)
-    else if (stride == n) base = (a / n) * n * n + (a % n);   // along u: a = (y, v)
-    else base = a * n;                                        // along v: a = (y, u)
-    prefix[0] = 0;
-    for (int i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + s[base + i * stride];
+  const int outer = ColourTable::kCells / (n * stride);
+  prefix.resize(static_cast<std::size_t>(n + 1) * stride);
+  std::uint32_t* P = prefix.data();
+  for (int o = 0; o < outer; ++o) {
+    std::uint32_t* base = s + static_cast<std::size_t>(o) * n * stride;
+    std::fill(P, P + stride, 0u);
     for (int i = 0; i < n; ++i) {
-      const int lo = std::max(i - r, 0), hi = std::min(i + r, n - 1);
-      s[base + i * stride] = prefix[hi + 1] - prefix[lo];
+      const std::uint32_t* src = base + i * stride;
+      const std::uint32_t* prev = P + i * stride;
+      std::uint32_t* next = P + (i + 1) * stride;
+      for (int k = 0; k < stride; ++k) next[k] = prev[k] + src[k];
+    }
+    for (int i = 0; i < n; ++i) {
+      const std::uint32_t* hi = P + (std::min(i + r, n - 1) + 1) * stride;
+      const std::uint32_t* lo = P + std::max(i - r, 0) * stride;
+      std::uint32_t* dst = base + i * stride;
+      for (int k = 0; k < stride; ++k) dst[k] = hi[k] - lo[k];
     }
   }
 }
@@ -34,7 +40,7 @@ ColourTable::ColourTable() : table_(kCells, 0) {}
 
 ColourTableStats ColourTable::build(const ColourCalibration& cal) {
   score_.assign(static_cast<std::size_t>(kColourClassCount) * kCells, 0);
-  for (int c = 1; c < kColourClassCount; ++c) {
+  for (int c = 0; c < kColourClassCount; ++c) {  // None (0) too: samples that must stay unclassified
     const ClassCalibration& cc = cal.classes[c];
     std::uint32_t* s = score_.data() + static_cast<std::size_t>(c) * kCells;
     if (!cc.samples.empty()) {
@@ -63,22 +69,27 @@ ColourTableStats ColourTable::build(const ColourCalibration& cal) {
     }
   }
   ColourTableStats st;
+  // Class-major passes keep the reads contiguous: best score and owner per cell, then claims.
+  best_.assign(kCells, 0);
+  std::fill(table_.begin(), table_.end(), std::uint8_t{0});
+  for (int c = 0; c < kColourClassCount; ++c) {
+    const std::uint32_t* s = score_.data() + static_cast<std::size_t>(c) * kCells;
+    for (int i = 0; i < kCells; ++i) {
+      if (s[i] > best_[i]) best_[i] = s[i], table_[i] = static_cast<std::uint8_t>(c);  // ties: earlier class
+    }
+  }
+  claims_.assign(kCells, 0);
+  for (int c = 0; c < kColourClassCount; ++c) {
+    const std::uint32_t* s = score_.data() + static_cast<std::size_t>(c) * kCells;
+    for (int i = 0; i < kCells; ++i) claims_[i] = static_cast<std::uint8_t>(claims_[i] + (s[i] != 0));
+  }
   for (int i = 0; i < kCells; ++i) {
-    int best = 0, claims = 0;
-    std::uint32_t best_score = 0;
-    for (int c = 1; c < kColourClassCount; ++c) {
-      const std::uint32_t v = score_[static_cast<std::size_t>(c) * kCells + i];
-      if (v == 0) continue;
-      ++claims;
-      if (v > best_score) best_score = v, best = c;  // ties: the earlier class (ball first)
-    }
-    table_[i] = static_cast<std::uint8_t>(best);
-    if (best) ++st.cells[best];
-    if (claims > 1) {
-      ++st.contested_total;
-      for (int c = 1; c < kColourClassCount; ++c)
-        if (score_[static_cast<std::size_t>(c) * kCells + i]) ++st.contested[c];
-    }
+    if (table_[i]) ++st.cells[table_[i]];
+    if (claims_[i] > 1) ++st.contested_total;
+  }
+  for (int c = 0; c < kColourClassCount; ++c) {
+    const std::uint32_t* s = score_.data() + static_cast<std::size_t>(c) * kCells;
+    for (int i = 0; i < kCells; ++i) st.contested[c] += (claims_[i] > 1) & (s[i] != 0);
   }
   return st;
 }

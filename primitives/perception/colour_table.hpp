@@ -44,7 +44,8 @@ class ColourTable {
  private:
   std::vector<std::uint8_t> table_;
   std::vector<std::uint32_t> score_;  // build scratch: [class][cell]
-  std::vector<std::uint32_t> line_;
+  std::vector<std::uint32_t> line_, best_;
+  std::vector<std::uint8_t> claims_;
 };
 
 }  // namespace activa::perception

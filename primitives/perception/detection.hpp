@@ -9,6 +9,9 @@
 // (yaw < 0 in platform/robot.hpp) is the Head/FaceBall mapping's job, not perception's.
 #pragma once
 
+#include <array>
+#include <string>
+
 #include "primitives/perception/horizon.hpp"
 
 namespace activa::perception {
@@ -42,8 +45,12 @@ enum class Stimulus : std::uint8_t {
   Everything,  // ball and goals, for tools (perceive, annotate)
 };
 
+inline constexpr int kMaxBalls = 4;
+
 struct Detections {
-  Detection ball, yellow_goal, blue_goal;
+  Detection ball, yellow_goal, blue_goal;  // ball: the best (biggest) ball candidate
+  std::array<Detection, kMaxBalls> balls;  // every ball found, biggest first; ball == balls[0]
+  int ball_count = 0;
   Horizon horizon;
   int width = 0, height = 0;
   Stimulus stimulus = Stimulus::Ball;

@@ -10,9 +10,19 @@ struct DetectorParams {
   int step_x = 2;
   int step_y = 2;
 
-  // Horizon: a column's carpet starts at the first run of this many green cells (one cell is
-  // noise), and the horizon exists only when this fraction of the columns shows carpet.
-  int horizon_min_run = 3;
+  // A pixel's height over its width, for shape rules. 0 = from the image size, assuming a 4:3
+  // sensor (640x480 -> 1; a 640x240 log of every second row -> 2).
+  double pixel_aspect = 0.0;
+  double pixel_aspect_for(int width, int height) const {
+    if (pixel_aspect > 0) return pixel_aspect;
+    return width > 0 && height > 0 ? (static_cast<double>(width) / height) / (4.0 / 3.0) : 1.0;
+  }
+
+  // Horizon: a column's carpet starts at the first cell from which the next `horizon_window`
+  // pixels (rows) are at least `horizon_fill` green: specks of green in the wall above do not
+  // count. The horizon exists only when this fraction of the columns shows carpet.
+  int horizon_window = 8;
+  double horizon_fill = 0.75;
   double horizon_min_columns = 0.15;
 
   // Ball (paper 5.1.1: size, density, centre of mass under the horizon).
@@ -21,6 +31,7 @@ struct DetectorParams {
   double ball_max_aspect = 1.8;       // long side / short side, for a ball not cut by a border
   double ball_horizon_margin = 4.0;   // pixels: the centre may be this far above the horizon
   double ball_max_fill = 0.5;         // a ball blob covering more of the image than this is a wall
+  double ball_max_unknown_around = 0.5;  // see unknown_around() in detector.hpp
 
   // Goals: big enough, and the centre of mass at a bounded distance from the horizon, measured
   // in blob heights (positive = centre above the horizon).
@@ -30,6 +41,7 @@ struct DetectorParams {
   double goal_horizon_min = -0.6;
   double goal_horizon_max = 1.2;
   double goal_post_band = 0.2;        // fraction of the goal's width searched for each post
+  double goal_posts_min_aspect = 0.9; // width / height (physical) of a goal showing both posts
 
   // Any ball (paper's Any Ball Challenge): round blobs of any class but green under the horizon.
   double any_ball_min_density = 0.6;

@@ -14,12 +14,14 @@ struct Diagnostic {
   std::string message;
 
   std::string str() const {
+    // Appends one piece at a time: GCC 12 warns falsely (-Wrestrict) on "lit" + std::string.
     std::string s = file;
     if (line > 0) {
-      s += ":" + std::to_string(line);
-      if (col > 0) s += ":" + std::to_string(col);
+      s.append(":").append(std::to_string(line));
+      if (col > 0) s.append(":").append(std::to_string(col));
     }
-    return s + ": error: " + message;
+    s.append(": error: ").append(message);
+    return s;
   }
 };
 

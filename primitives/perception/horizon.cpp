@@ -13,24 +13,26 @@ void HorizonFinder::find(const ClassImage& img, const DetectorParams& p, Horizon
   out.step_x = img.step_x;
   out.image_height = img.image_height;
   if (w == 0 || h == 0) return;
-  const int need = std::max(1, p.horizon_min_run);
+  // Window in cells and the green cells it needs.
+  const int win = std::clamp((p.horizon_window + img.step_y - 1) / img.step_y, 1, h);
+  const int need = std::max(1, static_cast<int>(p.horizon_fill * win + 0.999));
   top_.assign(w, -1);
-  run_.assign(w, 0);
-  // Row-major scan (cache friendly): per column count consecutive green cells until a run of
-  // `need` is seen; its first cell is the column's carpet top.
+  run_.assign(w, 0);  // green cells in the window [y - win + 1, y] per column
+  // Row-major scan (cache friendly) with a sliding window per column: the first window that is
+  // full enough starts at its first green cell.
   int missing = w;
   const auto green = static_cast<std::uint8_t>(ColourClass::Green);
   for (int y = 0; y < h && missing > 0; ++y) {
     const std::uint8_t* row = img.cells.data() + static_cast<std::size_t>(y) * w;
+    const std::uint8_t* gone = y >= win ? img.cells.data() + static_cast<std::size_t>(y - win) * w : nullptr;
     for (int x = 0; x < w; ++x) {
       if (top_[x] >= 0) continue;
-      if (row[x] == green) {
-        if (++run_[x] >= need) {
-          top_[x] = y - need + 1;
-          --missing;
-        }
-      } else {
-        run_[x] = 0;
+      run_[x] += (row[x] == green) - (gone && gone[x] == green);
+      if (run_[x] >= need || (y == h - 1 && run_[x] * win >= need * std::min(win, y + 1) && run_[x] > 0)) {
+        int t = std::max(0, y - win + 1);
+        while (img.cells[static_cast<std::size_t>(t) * w + x] != green) ++t;
+        top_[x] = t;
+        --missing;
       }
     }
   }

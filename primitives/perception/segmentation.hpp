@@ -37,8 +37,10 @@ struct Blob {
   double density = 0;              // cells / bounding-box cells
   int width() const { return x1 - x0 + 1; }
   int height() const { return y1 - y0 + 1; }
-  double aspect() const {  // >= 1
-    const double w = width(), h = height();
+  // Long side over short side (>= 1) in physical proportions: `pixel_aspect` is a pixel's
+  // height over its width (2 for a log that kept every second row).
+  double aspect(double pixel_aspect = 1.0) const {
+    const double w = width(), h = height() * pixel_aspect;
     return w > h ? w / h : h / w;
   }
   bool touches_border(const ClassImage& img) const {

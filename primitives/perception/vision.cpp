@@ -19,6 +19,8 @@ ColourTableStats Vision::set_calibration(const ColourCalibration& cal) {
 const Detections& Vision::process(const std::uint8_t* yuyv, std::size_t bytes, int width, int height,
                                   Stimulus which) {
   det_.ball = det_.yellow_goal = det_.blue_goal = Detection{};
+  det_.balls.fill(Detection{});
+  det_.ball_count = 0;
   det_.width = width;
   det_.height = height;
   det_.stimulus = which;
@@ -44,14 +46,15 @@ const Detections& Vision::process(const std::uint8_t* yuyv, std::size_t bytes, i
   seg_.find_blobs(mask, 2);
   const auto blobs = seg_.blobs();
   const ClassImage& ci = seg_.image();
-  if (which == Stimulus::AnyBall) {
-    det_.ball = detect_any_ball(blobs, ci, det_.horizon, p);
-  } else {
-    if (which != Stimulus::Goals) det_.ball = detect_ball(blobs, ci, det_.horizon, p);
-    if (which != Stimulus::Ball) {
-      det_.yellow_goal = detect_goal(ColourClass::Yellow, blobs, ci, det_.horizon, p);
-      det_.blue_goal = detect_goal(ColourClass::Blue, blobs, ci, det_.horizon, p);
-    }
+  if (which != Stimulus::Goals) {
+    det_.ball_count = detect_balls(blobs, ci, det_.horizon, p, which == Stimulus::AnyBall, det_.balls);
+    if (det_.ball_count > 0) det_.ball = det_.balls[0];
+  }
+  if (which == Stimulus::Goals || which == Stimulus::Everything) {
+    det_.yellow_goal = detect_goal(ColourClass::Yellow, blobs, ci, det_.horizon, p);
+    det_.blue_goal = detect_goal(ColourClass::Blue, blobs, ci, det_.horizon, p);
+    refine_post_feet(det_.yellow_goal, img, table_, ci.step_y);
+    refine_post_feet(det_.blue_goal, img, table_, ci.step_y);
   }
   return det_;
 }

@@ -96,6 +96,19 @@ TEST(CalibrationErrors, VisionKeepsThePreviousCalibrationOnABadFile) {
   EXPECT_EQ(before, ColourClass::Orange);
 }
 
+TEST(CalibrationErrors, GarbageNeverCrashes) {
+  const char* texts[] = {"classes: [1, 2", "classes:\n  orange:\n    boxes: 3\n", "classes:\n  orange: [[1]]\n",
+                         "classes:\n  orange:\n    yuv: [[1, 2, 3, 4, 5]]\n", "- a\n- b\n", "classes: {orange: {boxes: [{y: x}]}}",
+                         "\t\tclasses:", "classes:\n  orange:\n    boxes: [{y: [1, 2, 3]}]\n", "detector: 5\nclasses: {}\n",
+                         "classes: {}\ndetector: {subsample: [0, 99]}\n", "classes: {}\ndetector: {ball_min_density: 1e}\n"};
+  for (const char* t : texts) {
+    Diagnostics d;
+    EXPECT_FALSE(parse_calibration(t, "g.yaml", d)) << t;
+    ASSERT_FALSE(d.empty()) << t;
+    EXPECT_EQ(d[0].str().rfind("g.yaml", 0), 0u) << d[0].str();
+  }
+}
+
 TEST(Calibration, FormatRoundTrips) {
   Diagnostics d;
   auto cal = parse_calibration(

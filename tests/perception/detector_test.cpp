@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "primitives/perception/vision.hpp"
 #include "synthetic_image.hpp"
 
@@ -186,6 +188,24 @@ TEST_F(DetectorTest, BadInputGivesAnErrorNotACrash) {
   EXPECT_EQ(run(img).error, "");
 }
 
+TEST_F(DetectorTest, RandomImagesDoNotCrash) {
+  std::mt19937 rng(5);
+  for (int k = 0; k < 40; ++k) {
+    const int w = 2 * (1 + static_cast<int>(rng() % 200)), h = 1 + static_cast<int>(rng() % 300);
+    std::vector<std::uint8_t> buf(static_cast<std::size_t>(w) * h * 2);
+    for (auto& b : buf) b = static_cast<std::uint8_t>(rng());
+    if (k % 3 == 0) {  // blocks of one colour make big blobs, some touching borders
+      testing::SyntheticImage img(w, h, testing::green());
+      for (int i = 0; i < 6; ++i)
+        img.rect(int(rng() % w), int(rng() % h), int(rng() % w), int(rng() % h),
+                 i % 2 ? testing::orange() : testing::blue());
+      buf = img.yuyv;
+    }
+    for (Stimulus s : {Stimulus::Ball, Stimulus::Goals, Stimulus::AnyBall, Stimulus::Everything})
+      EXPECT_EQ(vision.process(buf.data(), buf.size(), w, h, s).error, "");
+  }
+}
+
 TEST_F(DetectorTest, TinyImagesDoNotCrash) {
   for (int w : {2, 4}) {
     for (int h : {1, 2, 3}) {
@@ -194,6 +214,36 @@ TEST_F(DetectorTest, TinyImagesDoNotCrash) {
       EXPECT_EQ(run(img, Stimulus::AnyBall).error, "");
     }
   }
+}
+
+}  // namespace
+}  // namespace activa::perception
+
+#include <nlohmann/json.hpp>
+
+#include "primitives/perception/detections_json.hpp"
+
+namespace activa::perception {
+namespace {
+
+TEST_F(DetectorTest, DetectionsAsAJsonLine) {
+  auto img = field();
+  img.disc(480, 360, 20, testing::orange());
+  img.rect(100, 80, 300, 89, testing::yellow());
+  img.rect(100, 80, 111, 175, testing::yellow());
+  img.rect(289, 80, 300, 171, testing::yellow());
+  const std::string line = detections_json(run(img), "a \"b\".yuyv");
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  const auto j = nlohmann::json::parse(line);
+  EXPECT_EQ(j["frame"], "a \"b\".yuyv");
+  EXPECT_TRUE(j["ball"]["visible"]);
+  EXPECT_NEAR(j["ball"]["cx"].get<double>(), 480, 1);
+  EXPECT_EQ(j["balls"].size(), 1u);
+  EXPECT_FALSE(j["blue_goal"]["visible"]);
+  EXPECT_TRUE(j["yellow_goal"]["visible"]);
+  EXPECT_EQ(j["yellow_goal"]["posts"]["left"].size(), 2u);
+  EXPECT_TRUE(j["horizon"]["valid"]);
+  EXPECT_FALSE(j.contains("error"));
 }
 
 }  // namespace

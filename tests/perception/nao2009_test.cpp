@@ -4,6 +4,8 @@
 // targets); eval figures are printed for the report and never used to tune anything.
 #include <gtest/gtest.h>
 
+#include "timing.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -178,6 +180,7 @@ TEST_F(Nao2009, CalibrationFileIsReproducibleFromTheDevAnnotations) {
 }
 
 TEST_F(Nao2009, OneFrameTakesLessThanHalfAMillisecond) {
+  ACTIVA_SKIP_UNLESS_TIMING_BUILD();
   run("bh2009_img000");
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < 50; ++i) vision.process(image->data.data(), image->data.size(), 640, 240, Stimulus::Ball);

@@ -4,7 +4,8 @@
 #   version: 1
 #   classes:                 # colour classes: orange (ball), green (carpet), white (lines),
 #     <class>:               #   yellow (yellow goal), blue (sky-blue goal); aliases: ball,
-#                            #   carpet, line, sky-blue
+#                            #   carpet, line, sky-blue; and none: colours that must stay
+#                            #   unclassified (robots, walls, red arms that look orange)
 #       boxes:               # YUV ranges, inclusive, each channel optional (default 0..255);
 #         - {y: [lo, hi], u: [lo, hi], v: [lo, hi]}   # claimed outright
 #       yuv:                 # sample pixels [y, u, v] or [y, u, v, count]
@@ -22,61 +23,87 @@
 # win over samples, and among samples the class with more sample pixels nearby wins; overlaps
 # are counted when the table is built (`activa calibrate` reports them).
 #
-# The simulator renders flat colours with lighting and noise: each class is given as its
-# nominal colour at several brightnesses (0.5 to 1.1 of nominal), so shaded sides still match.
-# Nominal colours: orange RGB(255,120,0), green (30,140,50), white (240,240,240),
-# yellow (240,220,30), sky-blue (60,160,230).
+# The simulator (platform/sim/renderer.cpp) renders flat colours, scales them by a lighting
+# gain (Y by g, U and V around 128 by g) and adds Gaussian noise (sigma 3). Each class is given
+# as its colour from platform/config/sim_default.yaml at gains 0.5 to 1.3, so shaded or brighter
+# scenes still match; `none` holds the wall and team-band colours so no class claims them.
+# Test ColourTable.SimCalibrationMatchesThePlatformColours checks this file against
+# platform/config/sim_default.yaml.
 version: 1
 classes:
   orange:
     radius: 12
-    rgb:
-      - [128, 60, 0]
-      - [153, 72, 0]
-      - [178, 84, 0]
-      - [204, 96, 0]
-      - [230, 108, 0]
-      - [255, 120, 0]
-      - [255, 132, 0]
+    yuv:  # [y, u, v]: RGB(255, 110, 0) at gains 0.5..1.3
+      - [70, 88, 169]
+      - [84, 80, 177]
+      - [99, 72, 185]
+      - [113, 64, 193]
+      - [127, 57, 201]
+      - [141, 49, 209]
+      - [155, 41, 218]
+      - [169, 33, 226]
+      - [183, 25, 234]
   green:
     radius: 12
-    rgb:
-      - [15, 70, 25]
-      - [18, 84, 30]
-      - [21, 98, 35]
-      - [24, 112, 40]
-      - [27, 126, 45]
-      - [30, 140, 50]
-      - [33, 154, 55]
-  white:
-    radius: 12
-    rgb:
-      - [120, 120, 120]
-      - [144, 144, 144]
-      - [168, 168, 168]
-      - [192, 192, 192]
-      - [216, 216, 216]
-      - [240, 240, 240]
-      - [255, 255, 255]
+    yuv:  # [y, u, v]: RGB(40, 140, 40) at gains 0.5..1.3
+      - [49, 111, 107]
+      - [59, 108, 103]
+      - [69, 105, 99]
+      - [79, 102, 95]
+      - [89, 98, 90]
+      - [99, 95, 86]
+      - [109, 92, 82]
+      - [118, 88, 78]
+      - [128, 85, 74]
+  white:  # not below gain 0.7 (darker greys are the wall's); samples every 0.05 of gain
+    radius: 8
+    yuv:  # [y, u, v]: RGB(250, 250, 250) at gains 0.7..1.3
+      - [175, 128, 128]
+      - [188, 128, 128]
+      - [200, 128, 128]
+      - [212, 128, 128]
+      - [225, 128, 128]
+      - [238, 128, 128]
+      - [250, 128, 128]
+      - [255, 128, 128]
   yellow:
     radius: 12
-    rgb:
-      - [120, 110, 15]
-      - [144, 132, 18]
-      - [168, 154, 21]
-      - [192, 176, 24]
-      - [216, 198, 27]
-      - [240, 220, 30]
-      - [255, 242, 33]
+    yuv:  # [y, u, v]: RGB(230, 210, 20) at gains 0.5..1.3
+      - [97, 79, 141]
+      - [117, 69, 143]
+      - [136, 59, 146]
+      - [155, 49, 148]
+      - [175, 40, 151]
+      - [194, 30, 153]
+      - [214, 20, 156]
+      - [233, 10, 159]
+      - [253, 0, 161]
   blue:
     radius: 12
-    rgb:
-      - [30, 80, 115]
-      - [36, 96, 138]
-      - [42, 112, 161]
-      - [48, 128, 184]
-      - [54, 144, 207]
-      - [60, 160, 230]
-      - [66, 176, 253]
+    yuv:  # [y, u, v]: RGB(40, 170, 240) at gains 0.5..1.3
+      - [70, 156, 93]
+      - [83, 162, 86]
+      - [97, 168, 79]
+      - [111, 174, 71]
+      - [125, 179, 64]
+      - [139, 185, 57]
+      - [153, 191, 50]
+      - [167, 196, 43]
+      - [181, 202, 36]
+  none:  # wall and team bands; grey robots are left alone (at some gain they have a line's colour)
+    radius: 8
+    yuv:  # [y, u, v]: RGB(140, 130, 150), RGB(200, 30, 40), RGB(30, 60, 200) at gains 0.6..1.2
+      - [81, 133, 130]
+      - [108, 135, 131]
+      - [135, 136, 131]
+      - [162, 138, 132]
+      - [49, 114, 178]
+      - [66, 109, 195]
+      - [82, 104, 212]
+      - [98, 100, 229]
+      - [40, 173, 112]
+      - [54, 188, 107]
+      - [67, 203, 102]
+      - [80, 218, 96]
 detector:
   subsample: [2, 2]

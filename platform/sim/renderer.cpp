@@ -1,0 +1,258 @@
+#include "platform/sim/renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+
+namespace activa::platform::sim {
+namespace {
+
+constexpr int kShift = 4;  // sub-pixel bits for OpenCV's polygon and ellipse fills
+constexpr double kScale = 1 << kShift;
+constexpr double kNear = 0.02;     // metres: nearer parts are clipped away
+constexpr double kGuard = 64.0;    // pixels beyond the image edge kept by clipping (keeps ints small)
+constexpr int kMaxPoly = 24;
+constexpr std::size_t kNoiseSize = 1 << 20;  // > one frame's bytes, so noise does not repeat in a frame
+
+cv::Scalar yuv(const Rgb& rgb) {
+  const auto v = rgb_to_yuv(rgb);
+  return cv::Scalar(v[0], v[1], v[2]);
+}
+
+}  // namespace
+
+Renderer::Renderer(const FieldGeometry& geom, const SimParams& params, std::uint64_t seed)
+    : geom_(geom), params_(params), gain_(params.gain), rng_(seed) {
+  const Colours& c = params.colours;
+  c_ball_ = yuv(c.ball);
+  c_carpet_ = yuv(c.carpet);
+  c_line_ = yuv(c.line);
+  c_yellow_ = yuv(c.yellow);
+  c_sky_ = yuv(c.sky_blue);
+  c_wall_ = yuv(c.wall);
+  c_body_ = yuv(c.robot_body);
+  c_shade_ = yuv(c.robot_shade);
+  c_red_ = yuv(c.team_red);
+  c_blue_ = yuv(c.team_blue);
+  set_noise_sigma(params.noise_sigma);
+  items_.reserve(64);
+}
+
+void Renderer::set_noise_sigma(double sigma) {
+  noise_sigma_ = sigma;
+  noise_.assign(sigma > 0 ? kNoiseSize : 0, 0);
+  for (auto& n : noise_) n = static_cast<std::int8_t>(std::clamp(std::lround(rng_.gaussian() * sigma), -127L, 127L));
+}
+
+void Renderer::setup_camera(const Eigen::Isometry3d& world_T_camera, const CameraIntrinsics& in) {
+  rot_ = world_T_camera.linear().transpose();
+  cam_pos_ = world_T_camera.translation();
+  trans_ = -rot_ * cam_pos_;
+  fx_ = (in.width / 2.0) / std::tan(in.hfov / 2.0);
+  fy_ = (in.height / 2.0) / std::tan(in.vfov / 2.0);
+  cx_ = in.width / 2.0;
+  cy_ = in.height / 2.0;
+  const double u0 = -kGuard, u1 = in.width + kGuard, v0 = -kGuard, v1 = in.height + kGuard;
+  planes_[0] = Eigen::Vector4d(0, 0, 1, -kNear);
+  planes_[1] = Eigen::Vector4d(fx_, 0, cx_ - u0, 0);   // u >= u0
+  planes_[2] = Eigen::Vector4d(-fx_, 0, u1 - cx_, 0);  // u <= u1
+  planes_[3] = Eigen::Vector4d(0, fy_, cy_ - v0, 0);   // v >= v0
+  planes_[4] = Eigen::Vector4d(0, -fy_, v1 - cy_, 0);  // v <= v1
+}
+
+void Renderer::fill_world_polygon(const Eigen::Vector3d* pts, int n, const cv::Scalar& colour) {
+  std::array<Eigen::Vector3d, kMaxPoly> a, b;
+  int na = 0;
+  for (int i = 0; i < n && i < kMaxPoly; ++i) a[na++] = rot_ * pts[i] + trans_;
+  // Sutherland-Hodgman against each plane of the view volume.
+  for (const Eigen::Vector4d& pl : planes_) {
+    int nb = 0;
+    for (int i = 0; i < na; ++i) {
+      const Eigen::Vector3d& p = a[i];
+      const Eigen::Vector3d& q = a[(i + 1) % na];
+      const double dp = pl.head<3>().dot(p) + pl.w(), dq = pl.head<3>().dot(q) + pl.w();
+      if (dp >= 0 && nb < kMaxPoly) b[nb++] = p;
+      if ((dp >= 0) != (dq >= 0) && nb < kMaxPoly) b[nb++] = p + (q - p) * (dp / (dp - dq));
+    }
+    std::swap(a, b);
+    na = nb;
+    if (na < 3) return;
+  }
+  std::array<cv::Point, kMaxPoly> px;
+  for (int i = 0; i < na; ++i) {
+    // Continuous image coordinates put pixel centres at +0.5; OpenCV puts them at integers.
+    const double u = cx_ + fx_ * a[i].x() / a[i].z() - 0.5;
+    const double v = cy_ + fy_ * a[i].y() / a[i].z() - 0.5;
+    px[i] = cv::Point(static_cast<int>(std::lround(u * kScale)), static_cast<int>(std::lround(v * kScale)));
+  }
+  cv::fillConvexPoly(img_, px.data(), na, colour, cv::LINE_8, kShift);
+}
+
+void Renderer::draw_post(const Post& p, const cv::Scalar& colour) {
+  // A cylinder seen from the side: the quad of its silhouette, facing the camera.
+  Eigen::Vector2d d = p.centre - cam_pos_.head<2>();
+  if (d.norm() < 1e-6) return;
+  d.normalize();
+  const Eigen::Vector2d side = Eigen::Vector2d(-d.y(), d.x()) * p.radius;
+  const Eigen::Vector2d l = p.centre + side, r = p.centre - side;
+  const Eigen::Vector3d q[4] = {{l.x(), l.y(), 0.0}, {r.x(), r.y(), 0.0}, {r.x(), r.y(), p.height}, {l.x(), l.y(), p.height}};
+  fill_world_polygon(q, 4, colour);
+}
+
+void Renderer::draw_crossbar(const GoalShape& g, const cv::Scalar& colour) {
+  const Eigen::Vector2d a = g.posts[0].centre, b = g.posts[1].centre;
+  const double top = g.crossbar_height, bottom = top - 2 * g.bar_radius;
+  const Eigen::Vector3d q[4] = {{a.x(), a.y(), bottom}, {b.x(), b.y(), bottom}, {b.x(), b.y(), top}, {a.x(), a.y(), top}};
+  fill_world_polygon(q, 4, colour);
+}
+
+void Renderer::draw_body(const Body& body) {
+  // Robots are boxes (depth along the heading, width across), with a team-coloured band.
+  const double c = std::cos(body.pose.z()), s = std::sin(body.pose.z());
+  const Eigen::Vector2d fwd(c, s), left(-s, c), o = body.pose.head<2>();
+  const double hd = body.depth / 2, hw = body.width / 2;
+  const double h = body.fallen ? body.depth : body.height;  // lying: as high as the torso is deep
+  const Eigen::Vector2d corner[4] = {o + fwd * hd + left * hw, o - fwd * hd + left * hw, o - fwd * hd - left * hw,
+                                     o + fwd * hd - left * hw};
+  const cv::Scalar team = body.team == Team::Red ? c_red_ : c_blue_;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector2d& p = corner[i];
+    const Eigen::Vector2d& q = corner[(i + 1) % 4];
+    const Eigen::Vector2d mid = (p + q) / 2, outward = mid - o;
+    if (outward.dot(cam_pos_.head<2>() - mid) <= 0) continue;  // back face
+    const cv::Scalar& shade = (i % 2 == 0) ? c_body_ : c_shade_;
+    const Eigen::Vector3d face[4] = {{p.x(), p.y(), 0}, {q.x(), q.y(), 0}, {q.x(), q.y(), h}, {p.x(), p.y(), h}};
+    fill_world_polygon(face, 4, shade);
+    const double b0 = 0.55 * h, b1 = 0.7 * h;
+    const Eigen::Vector3d band[4] = {{p.x(), p.y(), b0}, {q.x(), q.y(), b0}, {q.x(), q.y(), b1}, {p.x(), p.y(), b1}};
+    fill_world_polygon(band, 4, team);
+  }
+  if (cam_pos_.z() > h) {
+    Eigen::Vector3d top[4];
+    for (int i = 0; i < 4; ++i) top[i] = Eigen::Vector3d(corner[i].x(), corner[i].y(), h);
+    fill_world_polygon(top, 4, c_body_);
+  }
+}
+
+void Renderer::draw_ball(const Eigen::Vector2d& ball) {
+  const double r = geom_.cfg.ball_radius();
+  const Eigen::Vector3d c = rot_ * Eigen::Vector3d(ball.x(), ball.y(), r) + trans_;
+  if (c.z() < r + kNear) return;
+  // The silhouette of a sphere is the conic where the tangent cone meets the image plane:
+  // rays d with (d.c)^2 = |d|^2 (|c|^2 - r^2). In pixels d = K^-1 [u v 1]^T.
+  const Eigen::Matrix3d m = c * c.transpose() - (c.squaredNorm() - r * r) * Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d kinv;
+  kinv << 1 / fx_, 0, -cx_ / fx_, 0, 1 / fy_, -cy_ / fy_, 0, 0, 1;
+  const Eigen::Matrix3d conic = kinv.transpose() * m * kinv;
+  const Eigen::Matrix2d a = conic.topLeftCorner<2, 2>();
+  const Eigen::Vector2d b = conic.topRightCorner<2, 1>();
+  if (std::abs(a.determinant()) < 1e-18) return;
+  const Eigen::Vector2d centre = -a.inverse() * b;
+  const double f0 = conic(2, 2) + b.dot(centre);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(a);
+  const Eigen::Vector2d lam = es.eigenvalues();
+  const double s0 = -f0 / lam(0), s1 = -f0 / lam(1);
+  if (s0 <= 0 || s1 <= 0) return;
+  const double ax0 = std::sqrt(s0), ax1 = std::sqrt(s1);
+  if (ax0 > 4000 || ax1 > 4000) return;
+  const Eigen::Vector2d e0 = es.eigenvectors().col(0);
+  const double angle = std::atan2(e0.y(), e0.x()) * 180.0 / std::numbers::pi;
+  const cv::Point pc(static_cast<int>(std::lround((centre.x() - 0.5) * kScale)),
+                     static_cast<int>(std::lround((centre.y() - 0.5) * kScale)));
+  const cv::Size axes(static_cast<int>(std::lround(ax0 * kScale)), static_cast<int>(std::lround(ax1 * kScale)));
+  cv::ellipse(img_, pc, axes, angle, 0, 360, c_ball_, cv::FILLED, cv::LINE_8, kShift);
+}
+
+void Renderer::render(const Eigen::Isometry3d& world_T_camera, const CameraIntrinsics& in, const Eigen::Vector2d& ball,
+                      const std::vector<Body>& bodies, std::size_t skip, Frame& out) {
+  if (img_.cols != in.width || img_.rows != in.height) img_.create(in.height, in.width, CV_8UC3);
+  setup_camera(world_T_camera, in);
+  img_.setTo(c_wall_);
+
+  auto ground = [&](const GroundQuad& q, const cv::Scalar& col) {
+    const Eigen::Vector3d p[4] = {{q.corners[0].x(), q.corners[0].y(), 0.0},
+                                  {q.corners[1].x(), q.corners[1].y(), 0.0},
+                                  {q.corners[2].x(), q.corners[2].y(), 0.0},
+                                  {q.corners[3].x(), q.corners[3].y(), 0.0}};
+    fill_world_polygon(p, 4, col);
+  };
+  ground(geom_.carpet, c_carpet_);
+  for (const GroundQuad& q : geom_.lines) ground(q, c_line_);
+
+  // Upright things, far to near.
+  items_.clear();
+  const Eigen::Vector2d cam = cam_pos_.head<2>();
+  for (int g = 0; g < 2; ++g) {
+    for (int p = 0; p < 2; ++p) items_.push_back({(geom_.goals[g].posts[p].centre - cam).norm(), 0, g * 2 + p});
+    const Eigen::Vector2d mid = (geom_.goals[g].posts[0].centre + geom_.goals[g].posts[1].centre) / 2;
+    items_.push_back({(mid - cam).norm() + 0.05, 1, g});  // the bar goes behind its posts
+  }
+  for (std::size_t i = 0; i < bodies.size() && items_.size() < items_.capacity(); ++i)
+    if (i != skip) items_.push_back({(bodies[i].pose.head<2>() - cam).norm(), 2, static_cast<int>(i)});
+  items_.push_back({(ball - cam).norm(), 3, 0});
+  std::sort(items_.begin(), items_.end(), [](const Item& x, const Item& y) { return x.dist > y.dist; });
+  for (const Item& it : items_) {
+    switch (it.kind) {
+      case 0: {
+        const GoalShape& g = geom_.goals[it.index / 2];
+        draw_post(g.posts[it.index % 2], g.colour == GoalColour::Yellow ? c_yellow_ : c_sky_);
+        break;
+      }
+      case 1: {
+        const GoalShape& g = geom_.goals[it.index];
+        draw_crossbar(g, g.colour == GoalColour::Yellow ? c_yellow_ : c_sky_);
+        break;
+      }
+      case 2:
+        draw_body(bodies[it.index]);
+        break;
+      default:
+        draw_ball(ball);
+    }
+  }
+  pack(out);
+}
+
+void Renderer::pack(Frame& out) {
+  out.width = img_.cols;
+  out.height = img_.rows;
+  out.yuyv.resize(static_cast<std::size_t>(img_.cols) * img_.rows * 2);
+  const std::size_t pairs = out.yuyv.size() / 4;
+  const std::uint8_t* s = img_.ptr<std::uint8_t>(0);  // continuous: created by us
+  std::uint8_t* d = out.yuyv.data();
+  if (gain_ == 1.0) {
+    for (std::size_t i = 0; i < pairs; ++i, s += 6, d += 4) {
+      d[0] = s[0];
+      d[1] = static_cast<std::uint8_t>((s[1] + s[4] + 1) >> 1);
+      d[2] = s[3];
+      d[3] = static_cast<std::uint8_t>((s[2] + s[5] + 1) >> 1);
+    }
+  } else {
+    std::array<std::uint8_t, 256> ylut, clut;
+    for (int i = 0; i < 256; ++i) {
+      ylut[i] = static_cast<std::uint8_t>(std::clamp(std::lround(i * gain_), 0L, 255L));
+      clut[i] = static_cast<std::uint8_t>(std::clamp(std::lround(128 + (i - 128) * gain_), 0L, 255L));
+    }
+    for (std::size_t i = 0; i < pairs; ++i, s += 6, d += 4) {
+      d[0] = ylut[s[0]];
+      d[1] = clut[(s[1] + s[4] + 1) >> 1];
+      d[2] = ylut[s[3]];
+      d[3] = clut[(s[2] + s[5] + 1) >> 1];
+    }
+  }
+  if (noise_.empty()) return;
+  // A second, branch-free pass over contiguous bytes, which the compiler vectorises.
+  const std::size_t bytes = out.yuyv.size();
+  const std::size_t chunk = kNoiseSize - 1;
+  std::uint8_t* p = out.yuyv.data();
+  for (std::size_t done = 0; done < bytes;) {
+    const std::size_t k = static_cast<std::size_t>(rng_.next() % (kNoiseSize - chunk / 2));
+    const std::size_t n = std::min(bytes - done, kNoiseSize - k);
+    const std::int8_t* z = noise_.data() + k;
+    for (std::size_t i = 0; i < n; ++i) p[done + i] = static_cast<std::uint8_t>(std::clamp(p[done + i] + z[i], 0, 255));
+    done += n;
+  }
+}
+
+}  // namespace activa::platform::sim

@@ -1,0 +1,56 @@
+// The embedded simulator: one World, our SimRobot (body 0), scenario events, and logging.
+// The caller drives time with step(dt); the physics runs in sub-steps of sim.physics_dt.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "platform/config.hpp"
+#include "platform/event_log.hpp"
+#include "platform/replay.hpp"
+#include "platform/scenario.hpp"
+#include "platform/sim/sim_robot.hpp"
+#include "platform/sim/world.hpp"
+
+namespace activa::platform::sim {
+
+class Simulator {
+ public:
+  Simulator(const SimSetup& setup, std::uint64_t seed);
+  // Loads the scenario's configs and sets up its start state and events.
+  static Loaded<std::unique_ptr<Simulator>> from_scenario(const Scenario& scenario);
+  // The default configs (platform/config), seed given.
+  static Loaded<std::unique_ptr<Simulator>> with_defaults(std::uint64_t seed);
+
+  World& world() { return world_; }
+  const World& world() const { return world_; }
+  SimRobot& robot() { return *robot_; }
+  const SimSetup& setup() const { return setup_; }
+  double time() const { return world_.time(); }
+
+  void step(double dt);
+
+  void schedule(const ScenarioEvent& e);  // applied when the sim time reaches e.t
+  void apply(const ScenarioEvent& e);     // now
+  std::size_t add_robot(const Eigen::Vector3d& pose, Team team);
+
+  // Not owned; null to stop. The log gets the sim's events and a pose sample every
+  // sim.pose_sample_period; the replay gets the same samples.
+  void set_event_log(EventLog* log);
+  void set_replay(Replay* replay) { replay_ = replay; }
+
+ private:
+  void sample();
+
+  SimSetup setup_;
+  World world_;
+  std::unique_ptr<SimRobot> robot_;
+  std::vector<ScenarioEvent> pending_;  // sorted by time
+  std::size_t next_event_ = 0;
+  EventLog* log_ = nullptr;
+  Replay* replay_ = nullptr;
+  double next_sample_ = 0.0;
+};
+
+}  // namespace activa::platform::sim
