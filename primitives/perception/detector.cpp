@@ -157,7 +157,7 @@ Detection detect_any_ball(std::span<const Blob> blobs, const ClassImage& img, co
   const Blob* best = nullptr;
   for (const Blob& b : blobs) {
     if (!judge_any_ball(b, img, hz, p)) continue;
-    // Prefer the roundest: density closest to a disc's pi/4, then the biggest.
+    // Every candidate passed the roundness rules already: the biggest (nearest) wins.
     if (!best || b.pixels > best->pixels) best = &b;
   }
   return best ? from_blob(*best, img) : Detection{};

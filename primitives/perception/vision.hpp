@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "platform/robot.hpp"
 #include "primitives/perception/calibration.hpp"
 #include "primitives/perception/colour_table.hpp"
 #include "primitives/perception/detection.hpp"
@@ -29,6 +30,9 @@ class Vision {
   // Processes one YUYV frame. Bad input (null, odd width, wrong byte count) gives a result
   // with `error` set and nothing visible.
   const Detections& process(const std::uint8_t* yuyv, std::size_t bytes, int width, int height, Stimulus which);
+  const Detections& process(const platform::Frame& frame, Stimulus which) {
+    return process(frame.yuyv.data(), frame.yuyv.size(), frame.width, frame.height, which);
+  }
 
   const Detections& detections() const { return det_; }
   const Segmenter& segmenter() const { return seg_; }  // class image and blobs of the last frame

@@ -123,7 +123,7 @@ TEST_F(SimAccuracy, BallOnSeededNoisyFrames) {
       diameter = 2 * pc.fx * r / std::sqrt(c.squaredNorm() - r * r);
       frac = fraction_in_view(px, diameter / 2, f.width, f.height);
     }
-    const Detections& d = vision.process(f.yuyv.data(), f.yuyv.size(), f.width, f.height, Stimulus::Ball);
+    const Detections& d = vision.process(f, Stimulus::Ball);
     const Eigen::Vector3d cam_pos = robot.world_T_camera(cam).translation();
     const bool hidden = frac > 0 && hidden_by_robot(sim->world().bodies(), cam_pos, Eigen::Vector3d(ball.x(), ball.y(), r));
     occluded += hidden;
