@@ -57,7 +57,8 @@ add_library(activa_all INTERFACE)
 target_link_libraries(activa_all INTERFACE
   activa_engine activa_platform
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,activa_primitives>"
-  "$<LINK_LIBRARY:WHOLE_ARCHIVE,activa_examples>")
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,activa_examples>"
+  activa_runner)
 
 add_subdirectory(tools)
 

@@ -244,6 +244,8 @@ class Parser {
           if (hz <= 0) error(v, "$rate_hz must be positive");
           a.rate_hz = hz;
         }
+      } else if (k == "$restart") {
+        bool_of(v, "$restart", a.restart);
       } else if (k == "$role") {
         std::string r;
         if (string_of(v, "$role", r)) {

@@ -46,6 +46,7 @@ struct ActivationDef {
   std::map<std::string, SourceMark> modulation_marks;         // input name -> mark of the key
   std::optional<double> rate_hz;                               // "$rate_hz": per-activation rate override
   std::optional<std::string> role;                             // "$role": provider | modulated
+  bool restart = false;  // "$restart": restarted on entering the state even if already held
 };
 
 struct TransitionDef {

@@ -146,7 +146,7 @@ bool FsmComponent::fires(const FsmProgram::Transition& t, Nanos& since, const Co
   return ctx.now() - since >= seconds_to_nanos(t.hold);
 }
 
-void FsmComponent::transfer(const FsmProgram::State* from, const FsmProgram::State& to) {
+void FsmComponent::transfer(const FsmProgram::State* from, const FsmProgram::State& to, bool entering) {
   Engine& e = *engine();
   if (from)
     for (const auto& a : from->activations) {
@@ -160,6 +160,7 @@ void FsmComponent::transfer(const FsmProgram::State* from, const FsmProgram::Sta
     }
   for (const auto& a : to.activations) {
     if (!a.target) continue;
+    if (entering && a.restart && holds(*a.target)) release(*a.target);
     activate(*a.target, a.role);
     if (a.rate_hz > 0) e.set_rate(*a.target, a.rate_hz);
   }
@@ -176,7 +177,7 @@ void FsmComponent::enter_from(const FsmProgram::State* from, const std::string& 
   entered_at_ = ctx.now();
   hold_state_.assign(p.states[static_cast<std::size_t>(s)].transitions.size(), -1);
   for (auto& h : hold_any_) h = -1;
-  transfer(from, p.states[static_cast<std::size_t>(s)]);
+  transfer(from, p.states[static_cast<std::size_t>(s)], true);
   if (const auto* events = ctx.find<BehaviorEvents>(); events && events->on_transition)
     events->on_transition(*this, from_name, state_name());
   set_output(state_out_, state_);
@@ -297,7 +298,7 @@ std::shared_ptr<FsmProgram> FsmComponent::swap(std::shared_ptr<FsmProgram> progr
   if (kept >= 0) {
     state_ = kept;  // same state, same time in state: never exited and re-entered
     hold_state_.assign(program_->states[static_cast<std::size_t>(kept)].transitions.size(), -1);
-    transfer(from, program_->states[static_cast<std::size_t>(kept)]);
+    transfer(from, program_->states[static_cast<std::size_t>(kept)], false);
   } else {
     const std::string from_name = from ? from->name : std::string();
     const Context ctx(*engine(), engine()->services(), engine()->clock().now(), 0);

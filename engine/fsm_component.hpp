@@ -46,7 +46,8 @@ class FsmComponent : public Component {
   void apply_modulations(const Context& ctx);
   void report(const FsmProgram::Expr& e, const std::string& what, const Context& ctx);
   // Releases what `from` activates and `to` does not, then activates `to`'s components.
-  void transfer(const FsmProgram::State* from, const FsmProgram::State& to);
+  // `entering`: a state transition (not a reload), where $restart entries start afresh.
+  void transfer(const FsmProgram::State* from, const FsmProgram::State& to, bool entering);
 
   std::shared_ptr<FsmProgram> program_;
   int state_ = -1;

@@ -68,10 +68,20 @@ class Compiler {
       if (!err.empty()) lua_error_at(def_.lua_mark, err, "in lua:");
     }
     collect_globals();
-    // Helper functions may read state, state_time and params where no expression shows it.
+    // Helper functions may read state, state_time, params and outputs where no expression
+    // shows it: bind all of those they name.
     if (!def_.lua.empty()) {
       p.reads_state = p.reads_state_time = true;
       p.reads_param.assign(p.params.size(), true);
+      for (const auto& r : lua_references(def_.lua)) {
+        const ComponentInfo* c = r.field.empty() ? nullptr : cat_.find(r.name);
+        if (!c) continue;
+        if (c->output(r.field))
+          bind(r.name, r.field);
+        else
+          d_.push_back(error_at(at_offset(def_.lua_mark, def_.lua, r.offset),
+                                r.name + " has no output '" + r.field + "' (outputs: " + join(c->outputs) + ")"));
+      }
     }
 
     std::vector<std::string> all_activated;
@@ -217,6 +227,7 @@ class Compiler {
     FsmProgram::Activation out;
     out.component = a.component;
     out.rate_hz = a.rate_hz.value_or(0);
+    out.restart = a.restart;
     const ComponentInfo* c = cat_.find(a.component);
     if (!c) {
       d_.push_back(error_at(a.mark, "unknown component '" + a.component + "'"));

@@ -38,6 +38,7 @@ struct FsmProgram {
     Component* target = nullptr;  // resolved by link()
     Role role = Role::Provider;
     double rate_hz = 0;  // 0: the component's own rate
+    bool restart = false;
     std::vector<Modulation> modulations;
   };
   struct Transition {

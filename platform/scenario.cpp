@@ -1,5 +1,7 @@
 #include "platform/scenario.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -127,6 +129,34 @@ Loaded<Scenario> load_scenario(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_scenario(ss.str(), path);
+}
+
+Scenario random_start(std::uint64_t seed, double duration) {
+  Scenario s;
+  s.file = "random start, seed " + std::to_string(seed);
+  s.seed = seed;
+  s.duration = duration;
+  s.robot_config = default_robot_config_path();
+  s.field_config = default_field_config_path();
+  s.sim_config = default_sim_params_path();
+  // Our own generator arithmetic, so every platform draws the same starts for a seed.
+  std::uint64_t x = seed * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull;
+  auto uniform = [&](double lo, double hi) {
+    x ^= x >> 12;
+    x ^= x << 25;
+    x ^= x >> 27;
+    const double u = static_cast<double>((x * 0x2545F4914F6CDD1Dull) >> 11) / 9007199254740992.0;
+    return lo + (hi - lo) * u;
+  };
+  // Inside the lines, a little away from them so the ball is in play.
+  s.robot_pose = Eigen::Vector3d(uniform(-2.8, -0.2), uniform(-1.8, 1.8), uniform(-M_PI, M_PI));
+  s.head_yaw = 0;
+  s.head_pitch = 0.3;
+  for (;;) {  // not under the robot
+    s.ball = Eigen::Vector2d(uniform(-2.7, 2.7), uniform(-1.8, 1.8));
+    if ((s.ball - s.robot_pose.head<2>()).norm() > 0.3) break;
+  }
+  return s;
 }
 
 }  // namespace activa::platform

@@ -52,5 +52,8 @@ struct Scenario {
 
 Loaded<Scenario> parse_scenario(const std::string& text, const std::string& file);
 Loaded<Scenario> load_scenario(const std::string& path);
+// A random kick-off for the forward: robot anywhere in its own half (x < 0) facing anywhere,
+// ball anywhere on the field; default configs; deterministic for a seed.
+Scenario random_start(std::uint64_t seed, double duration = 120.0);
 
 }  // namespace activa::platform

@@ -94,7 +94,9 @@ Loaded<RunSummary> run_scenario(const Scenario& sc, const RunOptions& opt, const
                     << " goals, x" << (wall > 0 ? sim.time() / wall : 0.0) << " real time\n";
     }
     if (opt.realtime) std::this_thread::sleep_until(wall0 + std::chrono::duration<double>(sim.time()));
+    if (opt.stop && opt.stop(sim)) break;
   }
+  if (opt.on_end) opt.on_end(sim, log.get());
   if (!opt.summary_png.empty()) {
     if (replay.write_summary(opt.summary_png))
       summary.written.push_back(opt.summary_png);

@@ -57,10 +57,14 @@ std::string write_annotation_png(const std::string& path, const YuyvView& frame,
                  {static_cast<int>(d.horizon.hull[i + 1].x), static_cast<int>(d.horizon.hull[i + 1].y) + off},
                  {0, 0, 255}, 1);
     }
-    draw_detection(out, d.ball, {0, 0, 255}, off);
+    for (int i = 0; i < d.ball_count; ++i) draw_detection(out, d.balls[i], {0, 0, 255}, off);  // every ball, not only the best
+    if (d.ball_count == 0) draw_detection(out, d.ball, {0, 0, 255}, off);
     draw_detection(out, d.yellow_goal, {0, 255, 255}, off);
     draw_detection(out, d.blue_goal, {255, 0, 0}, off);
   }
+  // A log that kept every second row (640x240 of a 640x480 camera) looks squashed: show its rows
+  // twice so a person sees the scene's proportions (pixel coordinates stay those of the frame).
+  if (w >= 5 * h / 2) cv::resize(cv::Mat(out), out, {w, 4 * h}, 0, 0, cv::INTER_NEAREST);
   try {
     if (!cv::imwrite(path, out)) return path + ": cannot write PNG";
   } catch (const cv::Exception& e) {

@@ -1,5 +1,6 @@
 // A picture of what perception saw, for a person (`activa perceive --annotate DIR`): the
 // segmented classes in false colour, the horizon, the blobs' boxes and the detections.
+// Frames logged with every second row (640x240) are shown with each row twice.
 #pragma once
 
 #include <string>

@@ -5,6 +5,8 @@
 //
 // Annotation file (see calibration/nao2009_lab.annotations.yaml):
 //   version: 1
+//   description: |            # optional: copied into the generated file's header
+//     Colour calibration of ...
 //   size: [640, 240]          # size of raw .yuyv frames (PNG/JPEG frames carry their own)
 //   frames: ../some/dir       # optional: where the frames are, relative to this file
 //   classes:                  # optional: table options of the generated calibration per class
@@ -33,6 +35,7 @@ struct CalibrationReport {
   std::array<int, kColourClassCount> regions{};    // regions per class
   ColourTableStats table;                          // cells claimed, cells contested
   int frames = 0;                                  // distinct frames read
+  std::string description;                         // the annotation file's `description`
 };
 
 // `frames_dir`: where the frames named in the file are; empty = the file's `frames:` key, or
@@ -41,6 +44,11 @@ struct CalibrationReport {
 // file:line:col diagnostics and give nullopt.
 std::optional<CalibrationReport> calibrate_from_annotations(const std::string& annotation_path,
                                                             const std::string& frames_dir, Diagnostics& diags);
+
+// The calibration file `activa calibrate` writes: a GENERATED header naming the annotation file
+// (by its file name, so the text does not depend on where it was run from) and its description,
+// then format_calibration(). The shipped calibrations are exactly this text.
+std::string format_calibration_file(const CalibrationReport& r);
 
 // A human-readable summary of the report, one line per class.
 std::string format_report(const CalibrationReport& r);

@@ -1,24 +1,8 @@
 #include "primitives/perception/frame_io.hpp"
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
-#include <algorithm>
-#include <cctype>
-#include <fstream>
+#include "platform/replay_robot.hpp"
 
 namespace activa::perception {
-namespace {
-
-std::string lower_extension(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos) return {};
-  std::string e = path.substr(dot + 1);
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
-
-}  // namespace
 
 YuyvImage rgb_to_yuyv(const std::uint8_t* rgb, int width, int height) {
   YuyvImage out;
@@ -40,51 +24,15 @@ YuyvImage rgb_to_yuyv(const std::uint8_t* rgb, int width, int height) {
   return out;
 }
 
+// The replay backend's reader, so calibration, tests and replayed Perception decode a file
+// identically (one conversion, one set of messages).
 std::optional<YuyvImage> load_frame(const std::string& path, int width, int height, std::string& error) {
-  const std::string ext = lower_extension(path);
-  if (ext == "png" || ext == "jpg" || ext == "jpeg") {
-    cv::Mat bgr;
-    try {
-      bgr = cv::imread(path, cv::IMREAD_COLOR);
-    } catch (const cv::Exception& e) {
-      error = path + ": cannot decode image: " + e.what();
-      return std::nullopt;
-    }
-    if (bgr.empty()) {
-      error = path + ": cannot read image (missing or not a PNG/JPEG)";
-      return std::nullopt;
-    }
-    if (bgr.cols % 2) bgr = bgr.colRange(0, bgr.cols - 1).clone();
-    cv::Mat rgb;
-    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-    return rgb_to_yuyv(rgb.ptr<std::uint8_t>(), rgb.cols, rgb.rows);
-  }
-  if (width <= 0 || height <= 0 || width % 2) {
-    error = path + ": raw YUYV needs an even width and a height (--size WxH), got " + std::to_string(width) + "x" +
-            std::to_string(height);
-    return std::nullopt;
-  }
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) {
-    error = path + ": cannot open";
-    return std::nullopt;
-  }
-  const auto size = static_cast<std::size_t>(in.tellg());
+  auto f = platform::read_frame_file(path, width, height, error);
+  if (!f) return std::nullopt;
   YuyvImage img;
-  img.width = width;
-  img.height = height;
-  if (size != img.view().bytes()) {
-    error = path + ": " + std::to_string(size) + " bytes, but a " + std::to_string(width) + "x" +
-            std::to_string(height) + " YUYV frame has " + std::to_string(img.view().bytes());
-    return std::nullopt;
-  }
-  img.data.resize(size);
-  in.seekg(0);
-  in.read(reinterpret_cast<char*>(img.data.data()), static_cast<std::streamsize>(size));
-  if (!in) {
-    error = path + ": read failed";
-    return std::nullopt;
-  }
+  img.width = f->width;
+  img.height = f->height;
+  img.data = std::move(f->yuyv);
   return img;
 }
 

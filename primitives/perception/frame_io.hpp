@@ -17,8 +17,8 @@ struct YuyvImage {
   YuyvView view() const { return {data.data(), width, height}; }
 };
 
-// `.yuyv` (or any other extension): raw bytes, width x height required and checked against
-// the file size. `.png`, `.jpg`, `.jpeg`: decoded, width/height ignored (0 = any). On failure
+// The replay backend's reader (platform::read_frame_file). `.yuyv` (or any other extension):
+// raw bytes, width x height required and checked against the file size. `.png`, `.jpg`, `.jpeg`: decoded, width/height ignored (0 = any). On failure
 // nullopt and `error` = "file: message".
 std::optional<YuyvImage> load_frame(const std::string& path, int width, int height, std::string& error);
 

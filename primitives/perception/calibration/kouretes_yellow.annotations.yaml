@@ -3,7 +3,11 @@
 # calibration (paper 6.2). The image stays in the shared dataset folder (see `frames:`).
 # Coordinates are pixels of the 640x480 image, inclusive; each region was checked with per-region
 # YUV percentiles. The crossbar is left out (its rim blends with the pink wall).
+#   build/activa calibrate primitives/perception/calibration/kouretes_yellow.annotations.yaml \
+#     --out primitives/perception/calibration/kouretes_yellow.yaml
 version: 1
+description: |
+  The kouretes lab (one 640x480 image with a yellow goal), calibrated from that image alone.
 frames: ../../../../shared/datasets/nao-2009/previews   # relative to this file
 classes:
   orange: {radius: 8, min_count: 1}

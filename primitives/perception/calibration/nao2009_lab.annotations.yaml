@@ -1,6 +1,7 @@
 # Annotated regions of the nao-2009 lab frames (dev split only: frames below 044), from which
 # nao2009_lab.yaml is built:
-#   build/activa calibrate primitives/perception/calibration/nao2009_lab.annotations.yaml
+#   build/activa calibrate primitives/perception/calibration/nao2009_lab.annotations.yaml \
+#     --out primitives/perception/calibration/nao2009_lab.yaml
 #     (frames from the shared dataset folder, see `frames:`; never copied into the repository)
 # (library: activa::perception::calibrate_from_annotations; format in primitives/perception/calibrate.hpp).
 # Coordinates are pixels of the 640x240 YUYV frames (the 320x240 previews' x times 2), inclusive.
@@ -9,6 +10,9 @@
 # stay unclassified, and so must the lab's wall above the
 # carpet (it is dim green-grey in places). Every region was checked with per-region YUV percentiles.
 version: 1
+description: |
+  The nao-2009 lab (B-Human 2009 log), from dev-split frames only (below 044); the eval split
+  was never used.
 size: [640, 240]
 frames: ../../../../shared/datasets/nao-2009/frames   # relative to this file
 classes:

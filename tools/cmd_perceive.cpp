@@ -1,0 +1,174 @@
+// `activa perceive --calibration FILE [--size WxH] [--stimulus S] [--annotate DIR] FRAMES...`:
+// runs the Perception component, through an Engine, on logged frames replayed by
+// platform::ReplayRobot -- the same component and code path as on the robot. Prints one JSON
+// object per line per frame (format: primitives/perception/detections_json.hpp); pixels are in
+// the input image's own grid, x/y the paper's normalised [-1, 1] coordinates.
+//
+// The component exposes only some results as ports; the boxes, posts and horizon come from the
+// vision pipeline it used for this very frame, handed over by the PerceptionObserver service.
+//
+// A bad frame (missing, truncated, wrongly sized, undecodable) prints "file: message" on stderr
+// and a JSON line with "error"; the other frames are still processed; the exit code is 1.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/engine.hpp"
+#include "platform/replay_robot.hpp"
+#include "primitives/perception/annotate.hpp"
+#include "primitives/perception/calibration.hpp"
+#include "primitives/perception/detections_json.hpp"
+#include "primitives/perception/perception_observer.hpp"
+#include "primitives/perception/perception_settings.hpp"
+#include "primitives/perception/vision.hpp"
+#include "tools/command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace activa;
+
+struct PerceiveArgs {
+  std::string calibration;
+  std::string size;
+  std::string stimulus = "everything";
+  std::string camera = "top";
+  std::string annotate;
+  double head_yaw_deg = 0, head_pitch_deg = 0;
+  std::vector<std::string> frames;
+};
+
+bool fail(const std::string& message) {
+  std::cerr << message << "\n";
+  tools::exit_code() = 1;
+  return false;
+}
+
+// "640x240" -> 640, 240; empty -> 0, 0 (PNG/JPEG frames only).
+bool parse_size(const std::string& s, int& w, int& h) {
+  if (s.empty()) return true;
+  const auto x = s.find_first_of("xX");
+  try {
+    std::size_t a = 0, b = 0;
+    if (x == std::string::npos) throw std::invalid_argument(s);
+    w = std::stoi(s.substr(0, x), &a);
+    h = std::stoi(s.substr(x + 1), &b);
+    if (a != x || b != s.size() - x - 1 || w <= 0 || h <= 0 || w % 2) throw std::invalid_argument(s);
+  } catch (const std::exception&) {
+    return fail("--size: error: expected WxH with an even width, such as 640x240, got '" + s + "'");
+  }
+  return true;
+}
+
+void run_perceive(const PerceiveArgs& a) {
+  int width = 0, height = 0;
+  if (!parse_size(a.size, width, height)) return;
+  // Check the calibration here for a file:line:col message before anything runs; the component
+  // would also refuse it, through the engine's error report.
+  perception::Diagnostics diags;
+  if (!perception::load_calibration_file(a.calibration, diags)) {
+    for (const auto& d : diags) std::cerr << d.str() << "\n";
+    if (diags.empty()) std::cerr << a.calibration << ": error: cannot load the calibration\n";
+    tools::exit_code() = 1;
+    return;
+  }
+  if (!a.annotate.empty()) {
+    std::error_code ec;
+    fs::create_directories(a.annotate, ec);
+    if (!fs::is_directory(a.annotate)) {
+      fail(a.annotate + ": error: cannot create the annotation folder");
+      return;
+    }
+  }
+
+  platform::ReplayOptions opts;
+  opts.files = a.frames;
+  opts.width = width;
+  opts.height = height;
+  opts.camera = a.camera == "bottom" ? platform::CameraId::Bottom : platform::CameraId::Top;
+  opts.head_yaw = a.head_yaw_deg * M_PI / 180.0;
+  opts.head_pitch = a.head_pitch_deg * M_PI / 180.0;
+  std::optional<platform::ReplayRobot> robot;
+  try {
+    robot.emplace(opts);
+  } catch (const std::exception& e) {
+    fail(e.what());
+    return;
+  }
+
+  SimClock clock;
+  Engine engine(clock);
+  engine.add_registered();
+  perception::PerceptionSettings settings{a.calibration, {}};
+  bool processed = false;
+  perception::PerceptionObserver observer{[&](const platform::Frame& f, const perception::Vision& v) {
+    processed = true;
+    const std::string name = fs::path(robot->current_file()).filename().string();
+    std::cout << perception::detections_json(v.detections(), name) << "\n";
+    if (a.annotate.empty()) return;
+    const std::string png = (fs::path(a.annotate) / (fs::path(name).stem().string() + ".png")).string();
+    const std::string err = perception::write_annotation_png(png, {f.yuyv.data(), f.width, f.height}, v);
+    if (!err.empty()) fail(err);
+  }};
+  engine.provide<platform::Robot>(&*robot);
+  engine.provide(&settings);
+  engine.provide(&observer);
+  bool engine_error = false;
+  engine.on_error([&](const Component& c, const char* what) {
+    engine_error = true;
+    fail(c.name() + ": error: " + what);
+  });
+
+  Component* perception = engine.find("Perception");
+  if (!perception) {
+    fail("perceive: error: no Perception component is registered");
+    return;
+  }
+  perception->set_input(perception->input_index("camera"), a.camera == "bottom" ? 0 : 1);
+  const char* choices[] = {"ball", "goals", "any_ball", "everything"};
+  for (int i = 0; i < 4; ++i)
+    if (a.stimulus == choices[i]) perception->set_input(perception->input_index("stimulus"), i);
+  engine.activate(*perception);
+  if (engine_error) return;
+
+  while (!robot->done()) {
+    const bool ok = robot->advance();
+    const std::string name = fs::path(robot->current_file()).filename().string();
+    if (!ok) {
+      fail(robot->error());
+      perception::Detections nothing;  // the same line format, nothing visible, and why
+      nothing.error = robot->error();
+      std::cout << perception::detections_json(nothing, name) << "\n";
+      continue;
+    }
+    clock.set(seconds_to_nanos(robot->time()));
+    processed = false;
+    engine.cycle();
+    if (engine_error) return;
+    // Each frame is 1/fps after the last and Perception runs at that rate: it is due every cycle.
+    if (!processed) fail(robot->current_file() + ": error: Perception did not process this frame");
+  }
+}
+
+const tools::CommandRegistrar reg([](CLI::App& app) {
+  auto* sub = app.add_subcommand("perceive", "Run Perception on logged frames (raw YUYV, PNG, JPEG); one JSON line a frame");
+  auto a = std::make_shared<PerceiveArgs>();
+  sub->add_option("--calibration,-c", a->calibration, "colour calibration YAML (primitives/perception/calibration/)")
+      ->required();
+  sub->add_option("--size", a->size, "size of raw YUYV frames, WxH (e.g. 640x240); PNG/JPEG carry their own");
+  sub->add_option("--stimulus", a->stimulus, "what Perception computes (default: everything = ball and goals)")
+      ->check(CLI::IsMember({"ball", "goals", "any_ball", "everything"}));
+  sub->add_option("--camera", a->camera, "camera that took the frames, for the ground projection (default: top)")
+      ->check(CLI::IsMember({"top", "bottom"}));
+  sub->add_option("--head-yaw", a->head_yaw_deg, "head yaw when the frames were taken, degrees (default 0)");
+  sub->add_option("--head-pitch", a->head_pitch_deg, "head pitch, degrees, down positive (default 0)");
+  sub->add_option("--annotate", a->annotate, "write a PNG a frame here: image, classes, horizon, blobs, detections");
+  sub->add_option("frames", a->frames, "frame files, delivered in this order")->required();
+  sub->callback([a] { run_perceive(*a); });
+});
+
+}  // namespace

@@ -1,0 +1,86 @@
+// `activa sim`: the forward player closed loop in the embedded simulator.
+#include <filesystem>
+#include <iostream>
+#include <random>
+
+#include "tools/command.hpp"
+#include "tools/player_run.hpp"
+
+namespace activa::tools {
+namespace {
+
+struct SimArgs {
+  std::string scenario;
+  long long seed = -1;
+  double duration = 120;
+  std::string out = "out";
+  std::vector<std::string> behaviors;
+  std::string root = "Player";
+  bool realtime = false;
+  bool no_watch = false;
+  bool until_goal = false;
+  double frames_every = 0;
+};
+
+int run(const SimArgs& a) {
+  platform::Scenario sc;
+  if (!a.scenario.empty()) {
+    auto loaded = platform::load_scenario(a.scenario);
+    if (!loaded.ok()) {
+      std::cerr << loaded.message();
+      return 1;
+    }
+    sc = *loaded.value;
+    if (a.seed >= 0) sc.seed = static_cast<std::uint64_t>(a.seed);
+  } else {
+    const std::uint64_t seed = a.seed >= 0 ? static_cast<std::uint64_t>(a.seed) : std::random_device{}() % 100000;
+    sc = platform::random_start(seed, a.duration);
+    std::cout << "random start, seed " << seed << " (rerun with --seed " << seed << ")\n";
+  }
+  std::filesystem::create_directories(a.out);
+  PlayerRunOptions o;
+  o.behaviors = a.behaviors;
+  o.root = a.root;
+  o.watch = !a.no_watch;
+  o.stop_at_first_goal = a.until_goal;
+  o.run.log_path = a.out + "/run.jsonl";
+  o.run.summary_png = a.out + "/replay.png";
+  o.run.replay_dir = a.out + "/replay";
+  o.run.replay_every = 2.0;
+  if (a.frames_every > 0) {
+    o.run.frames_dir = a.out + "/camera";
+    o.run.frames_every = a.frames_every;
+  }
+  o.run.realtime = a.realtime;
+  o.run.progress = &std::cout;
+  std::cout << "robot at (" << sc.robot_pose.x() << ", " << sc.robot_pose.y() << ", " << sc.robot_pose.z()
+            << " rad), ball at (" << sc.ball.x() << ", " << sc.ball.y() << "), " << sc.duration << " s\n";
+  const PlayerRunResult r = run_player(sc, o);
+  if (!r.ran) {
+    std::cerr << to_text(r.diagnostics);
+    return 1;
+  }
+  std::cout << format_summary(r);
+  std::cout << "event log: " << o.run.log_path << "\ntop-down replay: " << o.run.summary_png << " and "
+            << o.run.replay_dir << "/replay_*.png\n";
+  return 0;
+}
+
+const CommandRegistrar reg([](CLI::App& app) {
+  auto* sub = app.add_subcommand("sim", "Play the forward player closed loop in the embedded simulator");
+  auto a = std::make_shared<SimArgs>();
+  sub->add_option("--scenario", a->scenario, "scenario YAML (default: a random start)");
+  sub->add_option("--seed", a->seed, "seed of the random start (or override the scenario's)");
+  sub->add_option("--duration", a->duration, "simulated seconds of a random start")->capture_default_str();
+  sub->add_option("--out", a->out, "folder for run.jsonl, replay.png and replay/")->capture_default_str();
+  sub->add_option("--behaviors", a->behaviors, "behaviour folders or files (default: behaviors/)");
+  sub->add_option("--root", a->root, "component the root activates")->capture_default_str();
+  sub->add_option("--frames-every", a->frames_every, "save a camera frame PNG every N simulated seconds");
+  sub->add_flag("--realtime", a->realtime, "pace at wall-clock speed");
+  sub->add_flag("--no-watch", a->no_watch, "do not hot-reload edited behaviour files");
+  sub->add_flag("--until-goal", a->until_goal, "stop at the first goal");
+  sub->callback([a] { exit_code() = run(*a); });
+});
+
+}  // namespace
+}  // namespace activa::tools
