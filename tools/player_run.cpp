@@ -80,6 +80,14 @@ PlayerRunResult run_player(const platform::Scenario& scenario, const PlayerRunOp
   std::size_t goals_seen = 0;
   const int our_side = -1;  // we defend the -x goal and attack +x
 
+  auto collect_goals = [&](platform::sim::Simulator& sim) {
+    const auto& goals = sim.world().goals();
+    for (; goals_seen < goals.size(); ++goals_seen) {
+      r.goals.push_back({goals[goals_seen].t, goals[goals_seen].side == our_side});
+      if (opt.kickoff_after_goal && !opt.stop_at_first_goal) sim.world().place_ball({0, 0}, {0, 0});
+    }
+  };
+
   platform::sim::RunOptions run = opt.run;
   run.cycle = nanos_to_seconds(engine.base_period());
   if (opt.stop_at_first_goal) {
@@ -88,7 +96,8 @@ PlayerRunResult run_player(const platform::Scenario& scenario, const PlayerRunOp
       return !s.world().goals().empty() || (user_stop && user_stop(s));
     };
   }
-  run.on_end = [&](platform::sim::Simulator&, platform::EventLog*) {
+  run.on_end = [&](platform::sim::Simulator& sim, platform::EventLog*) {
+    collect_goals(sim);  // one may have fallen in the very last step
     Snapshot snap;  // before the tree stops: what was active at the end
     engine.snapshot(snap);
     r.tree_at_end = to_text(snap);
@@ -124,11 +133,7 @@ PlayerRunResult run_player(const platform::Scenario& scenario, const PlayerRunOp
       if (stance == platform::sim::Stance::Upright) r.falls++;
       stance = robot.stance();
     }
-    const auto& goals = sim.world().goals();
-    for (; goals_seen < goals.size(); ++goals_seen) {
-      r.goals.push_back({goals[goals_seen].t, goals[goals_seen].side == our_side});
-      if (opt.kickoff_after_goal && !opt.stop_at_first_goal) sim.world().place_ball({0, 0}, {0, 0});
-    }
+    collect_goals(sim);
     if (opt.on_cycle) opt.on_cycle(engine, library, sim.time());
   });
   log = nullptr;

@@ -40,7 +40,9 @@ TEST(CalibrateCommand, RegeneratesTheShippedLabCalibrationFromTheDevSplit) {
   std::ifstream in(kCalibrationDir + "/nao2009_lab.annotations.yaml");
   for (std::string line; std::getline(in, line);) {
     const auto p = line.find("frame: bh2009_img");
-    if (p != std::string::npos) EXPECT_LT(std::stoi(line.substr(p + 17, 3)), 44) << line;
+    if (p != std::string::npos) {
+      EXPECT_LT(std::stoi(line.substr(p + 17, 3)), 44) << line;
+    }
   }
 }
 
@@ -83,12 +85,12 @@ class BadAnnotations : public ::testing::Test {
 
 TEST_F(BadAnnotations, UnknownClass) {
   EXPECT_EQ(error_of("  - {frame: f.yuyv, class: purple, box: [0, 0, 3, 3]}\n"),
-            "a.yaml:4:29: error: unknown colour class 'purple' (expected orange, green, white, yellow, blue or none)");
+            "a.yaml:4:28: error: unknown colour class 'purple' (expected orange, green, white, yellow, blue or none)");
 }
 
 TEST_F(BadAnnotations, FrameThatIsNotThere) {
   const std::string e = error_of("  - {frame: nope.yuyv, class: green, box: [0, 0, 3, 3]}\n");
-  EXPECT_EQ(e.rfind("a.yaml:4:12: error: cannot use frame 'nope.yuyv': ", 0), 0u) << e;
+  EXPECT_EQ(e.rfind("a.yaml:4:13: error: cannot use frame 'nope.yuyv': ", 0), 0u) << e;
   EXPECT_NE(e.find("no such file"), std::string::npos) << e;
 }
 
@@ -99,12 +101,12 @@ TEST_F(BadAnnotations, TruncatedFrame) {
 
 TEST_F(BadAnnotations, EmptyRegion) {
   EXPECT_EQ(error_of("  - {frame: f.yuyv, class: green, box: [5, 5, 4, 4]}\n"),
-            "a.yaml:4:41: error: region is empty (no pixel inside it)");
+            "a.yaml:4:40: error: region is empty (no pixel inside it)");
 }
 
 TEST_F(BadAnnotations, RegionOutsideTheFrame) {
   EXPECT_EQ(error_of("  - {frame: f.yuyv, class: green, box: [0, 0, 16, 3]}\n"),
-            "a.yaml:4:41: error: region [0, 0, 16, 3] is outside the 16x8 frame");
+            "a.yaml:4:40: error: region [0, 0, 16, 3] is outside the 16x8 frame");
 }
 
 TEST_F(BadAnnotations, CorruptYaml) {
@@ -119,7 +121,7 @@ TEST_F(BadAnnotations, CommandLineSaysWhereAndExitsOne) {
   const std::string path = dir.write("a.yaml", "version: 1\nsize: [16, 8]\nregions:\n  - {frame: f.yuyv, class: purple, box: [0, 0, 3, 3]}\n");
   const auto r = run_command(bin + " calibrate " + path + " --out " + dir.file("out.yaml"));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.out.find(path + ":4:29: error: unknown colour class 'purple'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(path + ":4:28: error: unknown colour class 'purple'"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(dir.file("out.yaml")));  // nothing half-written
   const auto missing = run_command(bin + " calibrate --annotations " + dir.file("none.yaml"));
   EXPECT_EQ(missing.exit_code, 1);

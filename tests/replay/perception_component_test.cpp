@@ -139,7 +139,7 @@ TEST_F(PerceptionComponent, BallGroundPositionFromAKnownCameraPoseIsWithinFivePe
   const double h = 0.45, pitch = 30 * M_PI / 180, r = 0.0325;
   robot.bottom_pose = camera_pose(h, pitch);
   const auto cam = PinholeCamera::from(robot.intr);
-  for (const Eigen::Vector2d ground : {Eigen::Vector2d(0.8, 0.1), Eigen::Vector2d(0.6, -0.15), Eigen::Vector2d(1.2, 0.0)}) {
+  for (const Eigen::Vector2d& ground : {Eigen::Vector2d(0.8, 0.1), Eigen::Vector2d(0.6, -0.15), Eigen::Vector2d(1.2, 0.0)}) {
     const Eigen::Vector3d centre_cam = robot.bottom_pose.inverse() * Eigen::Vector3d(ground.x(), ground.y(), r);
     const Eigen::Vector2d px = cam.project(centre_cam);
     const double radius_px = cam.fx * r / centre_cam.norm();
