@@ -5,7 +5,7 @@ component: FollowBall
 rate_hz: 10
 params:
   turn_threshold_deg: {type: number, default: 35, min: 0, max: 90, doc: "|head pan| beyond which the robot turns"}
-  straight_threshold_deg: {type: number, default: 12, min: 0, max: 90, doc: "|head pan| below which it walks straight again"}
+  straight_threshold_deg: {type: number, default: 5, min: 0, max: 90, doc: "|head pan| below which it walks straight again"}
 outputs:
   turning: {type: bool, value: "state == 'Turn'"}
 initial: Straight

@@ -35,6 +35,11 @@ lua: |
     return 'kick_lateral_' .. side
   end
   chosen = 'kick_front_right'
+  last_bearing = 1
+  function remember_bearing()
+    if Perception.ball_visible and Perception.ball_ground_valid then last_bearing = Perception.ball_bearing_deg end
+    return last_bearing
+  end
   function choose()
     if state == 'Kick' and state_time == 0 then chosen = kick() end
     return chosen
@@ -46,6 +51,8 @@ lua: |
     return math.max(-0.5, math.min(0.5, v))
   end
 outputs:
+  # Where the ball was last seen (left positive): the search turns that way first.
+  last_ball_bearing_deg: "remember_bearing()"
   kick: {type: enum, values: [kick_front_left, kick_front_right, kick_diagonal_left, kick_diagonal_right, kick_lateral_left, kick_lateral_right], value: "chosen"}
 initial: LookForBall
 any:
@@ -55,7 +62,7 @@ states:
     activate:
       Inertial: {}
       Perception: {stimulus: ball}
-      SearchBall: {}
+      SearchBall: {turn: "last_bearing >= 0 and 1 or -1"}
     transitions:
       - {to: Approach, when: "Perception.ball_visible", for: 0.1}
   Approach:

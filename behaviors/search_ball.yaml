@@ -6,6 +6,7 @@ rate_hz: 10
 params:
   sweep_s: {type: number, default: 3, min: 0.5, max: 20, doc: "seconds for one head sweep (one camera)"}
   turn: {type: number, default: 1, min: -1, max: 1, doc: "turn speed in BodySearch, left positive"}
+  turn_camera_s: {type: number, default: 13, min: 1, max: 60, doc: "BodySearch: seconds per camera, about one turn, so each camera sees all around"}
 lua: |
   -- Head pan for a triangle sweep: right to left on even sweeps, back on odd ones.
   function sweep_pan(t, period)
@@ -34,6 +35,8 @@ states:
       - {to: BodySearch, when: "state_time >= 2 * params.sweep_s"}
   BodySearch:
     activate:
-      Perception: {camera: "camera_at(state_time, params.sweep_s)"}
-      Head: {mode: position, pan_deg: "sweep_pan(state_time, params.sweep_s) * 0.5", tilt_deg: "tilt_at(state_time, params.sweep_s)"}
+      # Far first: the top camera for a whole turn, then the bottom one. Switching each sweep
+      # while turning would look at the same directions with the same camera every turn.
+      Perception: {camera: "camera_at(state_time + params.turn_camera_s, params.turn_camera_s)"}
+      Head: {mode: position, pan_deg: "sweep_pan(state_time, params.sweep_s) * 0.5", tilt_deg: "tilt_at(state_time + params.turn_camera_s, params.turn_camera_s)"}
       Body: {v: 0, w: "params.turn"}

@@ -9,6 +9,7 @@ params:
   sweep_s: {type: number, default: 4, min: 1, max: 20}
 lua: |
   saved_pan, saved_tilt = 0, 20
+  centred, in_view = false, false
   found, net_pan, own_seen, own_pan = false, 0, false, 0
   local half_fov_tan = math.tan(math.rad(47.8 / 2))
   -- Bearing of a goal seen at normalised image x: head pan plus the angle within the image.
@@ -19,18 +20,27 @@ lua: |
     if state == 'Scanning' then
       if state_time == 0 then
         saved_pan, saved_tilt = Head.pan_deg, Head.tilt_deg
-        found, own_seen = false, false
+        found, own_seen, centred, in_view = false, false, false, false
       end
-      local blue, yellow = Perception.blue_goal_visible, Perception.yellow_goal_visible
-      local net_vis = (params.goal == 'blue') and blue or yellow
-      local own_vis = (params.goal == 'blue') and yellow or blue
+      -- (not "c and a or b": that gives b whenever a is false)
+      local net_vis, net_x, own_vis, own_x
+      if params.goal == 'blue' then
+        net_vis, net_x = Perception.blue_goal_visible, Perception.blue_goal_x
+        own_vis, own_x = Perception.yellow_goal_visible, Perception.yellow_goal_x
+      else
+        net_vis, net_x = Perception.yellow_goal_visible, Perception.yellow_goal_x
+        own_vis, own_x = Perception.blue_goal_visible, Perception.blue_goal_x
+      end
+      in_view = net_vis
       if net_vis then
+        -- A goal at the image border is seen in part: its bearing is best taken centred.
+        if not centred then net_pan = bearing(net_x) end
         found = true
-        net_pan = bearing(params.goal == 'blue' and Perception.blue_goal_x or Perception.yellow_goal_x)
+        centred = centred or math.abs(net_x) < 0.25
       end
       if own_vis then
         own_seen = true
-        own_pan = bearing(params.goal == 'blue' and Perception.yellow_goal_x or Perception.blue_goal_x)
+        own_pan = bearing(own_x)
       end
     end
     return found
@@ -51,7 +61,7 @@ states:
       Perception: {stimulus: goals, camera: top}
       Head: {mode: position, pan_deg: "scan_pan(state_time, params.sweep_s)", tilt_deg: -5}
     transitions:
-      - {to: Recovering, when: "found and state_time > 0.3"}
+      - {to: Recovering, when: "found and (centred or not in_view) and state_time > 0.3"}
       - {to: Recovering, when: "state_time >= params.sweep_s + 0.3"}
   Recovering:
     activate:

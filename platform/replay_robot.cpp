@@ -119,24 +119,28 @@ ReplayRobot::ReplayRobot(ReplayOptions options) : opts_(std::move(options)), sel
   if (!(opts_.fps > 0)) opts_.fps = cfg_.fps;
   target_yaw_ = opts_.head_yaw;
   target_pitch_ = opts_.head_pitch;
+  if (opts_.cache) cache_.resize(opts_.files.size());
 }
 
 bool ReplayRobot::advance() {
   error_.clear();
   if (done()) return false;
-  current_ = opts_.files[next_++];
+  const std::size_t i = next_++ % opts_.files.size();
+  current_ = opts_.files[i];
   if (next_ > 1) t_ += 1.0 / opts_.fps;  // the first frame is exposed at t = 0
-  auto f = read_frame_file(current_, opts_.width, opts_.height, error_);
+  Frame* f = opts_.cache && cache_[i] ? &*cache_[i] : nullptr;
   if (!f) {
-    has_frame_ = false;  // a bad file shows nothing rather than the previous image again
-    return false;
+    auto read = read_frame_file(current_, opts_.width, opts_.height, error_);
+    if (!read) {
+      current_frame_ = nullptr;  // a bad file shows nothing rather than the previous image again
+      return false;
+    }
+    f = opts_.cache ? &cache_[i].emplace(std::move(*read)) : &(frame_ = std::move(*read));
   }
-  const std::uint64_t seq = frame_.seq + 1;
-  frame_ = std::move(*f);
-  frame_.seq = seq;
-  frame_.stamp = t_;
-  frame_.camera = opts_.camera;
-  has_frame_ = true;
+  f->seq = ++seq_;
+  f->stamp = t_;
+  f->camera = opts_.camera;
+  current_frame_ = f;
   ++delivered_;
   return true;
 }
@@ -149,7 +153,7 @@ void ReplayRobot::select_camera(CameraId id) {
 // Only the camera that took the log has images; the other one never delivers (Robot contract:
 // nullptr until a frame from the selected camera arrived).
 const Frame* ReplayRobot::latest_frame() const {
-  return has_frame_ && selected_ == opts_.camera ? &frame_ : nullptr;
+  return selected_ == opts_.camera ? current_frame_ : nullptr;
 }
 
 void ReplayRobot::set_head_target(double yaw, double pitch) {

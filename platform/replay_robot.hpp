@@ -38,6 +38,8 @@ struct ReplayOptions {
   double head_yaw = 0.0;              // the fixed head pose behind camera_pose(), radians
   double head_pitch = 0.0;
   std::string robot_config;           // empty: platform/config/nao_v32.yaml
+  bool loop = false;                  // start again after the last file (never done(); benches)
+  bool cache = false;                 // keep decoded frames, so a loop reads each file once
 };
 
 class ReplayRobot : public Robot {
@@ -49,7 +51,7 @@ class ReplayRobot : public Robot {
   // when the file is bad: then error() says "file: message", no frame is available until the
   // next good one, and the next advance() goes on with the following file.
   bool advance();
-  bool done() const { return next_ >= opts_.files.size(); }
+  bool done() const { return opts_.files.empty() || (!opts_.loop && next_ >= opts_.files.size()); }
   const std::string& error() const { return error_; }
   // The file of the frame last attempted (empty before the first advance()).
   const std::string& current_file() const { return current_; }
@@ -89,8 +91,10 @@ class ReplayRobot : public Robot {
   double torso_height_ = 0.0;
   double t_ = 0.0;
   std::size_t next_ = 0, delivered_ = 0;
-  bool has_frame_ = false;
+  std::uint64_t seq_ = 0;
+  const Frame* current_frame_ = nullptr;  // into frame_ or cache_; nullptr after a bad file
   Frame frame_;
+  std::vector<std::optional<Frame>> cache_;
   std::string error_, current_;
   CameraId selected_;
   int switches_ = 0;

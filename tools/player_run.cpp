@@ -51,7 +51,12 @@ PlayerRunResult run_player(const platform::Scenario& scenario, const PlayerRunOp
     std::snprintf(buf, sizeof buf, "%s: %s -> %s @ %.2f", c.name().c_str(), from.c_str(), to.c_str(),
                   nanos_to_seconds(clock.now()));
     r.transitions.push_back(buf);
-    if (log) log->log("transition", {{"component", c.name()}, {"from", from}, {"to", to}});
+    if (log) {
+      nlohmann::json outputs = nlohmann::json::object();  // what the machine shows at the moment it moves
+      for (std::size_t i = 0; i < c.outputs().size(); ++i)
+        if (c.outputs()[i].name != "state") outputs[c.outputs()[i].name] = c.outputs()[i].format(c.output(static_cast<int>(i)));
+      log->log("transition", {{"component", c.name()}, {"from", from}, {"to", to}, {"outputs", outputs}});
+    }
   };
   events.on_diagnostic = [&](const Diagnostic& d) {
     std::fprintf(stderr, "%s\n", diag_line(d).c_str());

@@ -1,7 +1,7 @@
 // A host's window on what the Perception component saw, for tools (`activa perceive`, its
 // annotated PNGs) and tests: called after every new frame the component processed, with the
 // frame and the vision pipeline holding its detections, class image and blobs. Provided as an
-// engine service; without one the component does not look for it again (one pointer test a frame).
+// engine service, looked up per processed frame (a vector index: negligible next to the frame).
 #pragma once
 
 #include <functional>

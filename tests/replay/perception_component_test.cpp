@@ -13,6 +13,7 @@
 #include "primitives/perception/vision.hpp"
 #include "tests/perception/synthetic_image.hpp"
 #include "tests/support/fake_robot.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace activa::perception {
 namespace {
@@ -155,6 +156,41 @@ TEST_F(PerceptionComponent, BallGroundPositionFromAKnownCameraPoseIsWithinFivePe
     EXPECT_NEAR(out("ball_distance"), ground.norm(), 0.05 * ground.norm());
     EXPECT_NEAR(out("ball_bearing_deg"), std::atan2(ground.y(), ground.x()) * 180 / M_PI, 3.0);
   }
+}
+
+}  // namespace
+}  // namespace activa::perception
+
+namespace activa::perception {
+namespace {
+
+// A broken calibration is reported through the engine, at start and at every step it is retried;
+// the component never runs blind (no frame processed with an empty colour table).
+TEST(PerceptionComponentErrors, CorruptCalibrationIsReportedNeverSilent) {
+  test::TempDir dir;
+  SimClock clock;
+  Engine engine(clock);
+  engine.add_registered();
+  test::FakeRobot robot;
+  PerceptionSettings settings{dir.write("cal.yaml", "version: 1\nclasses:\n  orange:\n    radius: lots\n"), {}};
+  int processed = 0;
+  PerceptionObserver observer{[&](const platform::Frame&, const Vision&) { ++processed; }};
+  std::vector<std::string> errors;
+  engine.provide<platform::Robot>(&robot);
+  engine.provide(&settings);
+  engine.provide(&observer);
+  engine.on_error([&](const Component&, const char* what) { errors.push_back(what); });
+  Component* p = engine.find("Perception");
+  engine.activate(*p);
+  SyntheticImage img(64, 48, testing::green());
+  robot.frame = {64, 48, img.yuyv, 0.0, platform::CameraId::Bottom, 1};
+  robot.has_frame = true;
+  clock.advance(seconds_to_nanos(0.04));
+  engine.cycle();
+  ASSERT_GE(errors.size(), 2u);  // at start, and again at the step
+  EXPECT_NE(errors[0].find(settings.calibration + ":4:"), std::string::npos) << errors[0];
+  EXPECT_EQ(processed, 0);
+  EXPECT_FALSE(p->output(p->output_index("ball_visible")));
 }
 
 }  // namespace

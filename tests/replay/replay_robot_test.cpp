@@ -50,6 +50,21 @@ TEST(ReplayRobot, DeliversFramesInOrderOnePerAdvance) {
   EXPECT_EQ(r.frames_delivered(), 3u);
 }
 
+TEST(ReplayRobot, LoopWithCacheReadsEachFileOnceAndKeepsCounting) {
+  test::TempDir dir;
+  auto o = options({dir.write("a.yuyv", raw(8, 4, 10)), dir.write("b.yuyv", raw(8, 4, 20))});
+  o.loop = o.cache = true;
+  ReplayRobot r(o);
+  ASSERT_TRUE(r.advance());
+  ASSERT_TRUE(r.advance());
+  std::filesystem::remove(dir.file("a.yuyv"));  // cached: not read again
+  ASSERT_TRUE(r.advance()) << r.error();
+  EXPECT_EQ(r.latest_frame()->yuyv[0], 10);
+  EXPECT_EQ(r.latest_frame()->seq, 3u);
+  EXPECT_NEAR(r.time(), 2.0 / 30.0, 1e-12);
+  EXPECT_FALSE(r.done());
+}
+
 TEST(ReplayRobot, PngIsConvertedToYuyv) {
   test::TempDir dir;
   cv::Mat img(6, 10, CV_8UC3, cv::Scalar(0, 110, 255));  // BGR: the simulator's orange
