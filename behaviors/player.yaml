@@ -6,6 +6,8 @@ rate_hz: 10
 params:
   goal: {type: enum, values: [blue, yellow], default: blue, doc: "the net to score in"}
   kick_distance_m: {type: number, default: 0.3, min: 0.1, max: 1, doc: "ball distance at which to stop and seek the net"}
+  front_kick_deg: {type: number, default: 25, min: 0, max: 90, doc: "net within this bearing: front kick"}
+  orbit_up_to_deg: {type: number, default: 110, min: 0, max: 180, doc: "net further off than front_kick_deg but within this: walk round the ball to face it"}
   lost_after_s: {type: number, default: 1.0, min: 0.1, max: 10}
 lua: |
   -- Where the ball must lie for each kick (robot frame, m; motions/README.md), to align to.
@@ -27,7 +29,7 @@ lua: |
       pan = 90
     end
     local a = math.abs(pan)
-    if a < 25 then
+    if a < params.front_kick_deg + 10 then
       return Perception.ball_ground_y >= 0 and 'kick_front_left' or 'kick_front_right'
     end
     local side = pan > 0 and 'left' or 'right'
@@ -44,6 +46,19 @@ lua: |
     if state == 'Kick' and state_time == 0 then chosen = kick() end
     return chosen
   end
+  -- Walk round the ball towards the net when it is off to the side but not behind.
+  orbit_pan = 0
+  function should_orbit()
+    orbit_pan = SearchNet.net_pan_deg
+    return SearchNet.net_found and math.abs(orbit_pan) > params.front_kick_deg
+       and math.abs(orbit_pan) < params.orbit_up_to_deg and orbits < 2
+  end
+  orbits = 0
+  function count_orbit()
+    if state == 'Orbit' and state_time == 0 then orbits = orbits + 1 end
+    if state == 'Approach' then orbits = 0 end
+    return orbits
+  end
   function align(axis)
     if not Perception.ball_ground_valid then return 0 end
     local s = spot[chosen]
@@ -53,6 +68,7 @@ lua: |
 outputs:
   # Where the ball was last seen (left positive): the search turns that way first.
   last_ball_bearing_deg: "remember_bearing()"
+  orbits: "count_orbit()"
   kick: {type: enum, values: [kick_front_left, kick_front_right, kick_diagonal_left, kick_diagonal_right, kick_lateral_left, kick_lateral_right], value: "chosen"}
 initial: LookForBall
 any:
@@ -78,8 +94,19 @@ states:
       Inertial: {}
       SearchNet: {goal: "params.goal"}
     transitions:
+      - {to: Orbit, when: "SearchNet.complete and Perception.ball_visible and should_orbit()"}
       - {to: Kick, when: "SearchNet.complete and Perception.ball_visible"}
       - {to: LookForBall, when: "SearchNet.complete and state_time > 1.5 and not Perception.ball_visible"}
+  Orbit:
+    # Round the ball by the net's bearing (the turn rate is max_sideways / radius), then look again.
+    activate:
+      Inertial: {}
+      Perception: {stimulus: ball}
+      FaceBall: {}
+      Orbit: {direction: "orbit_pan > 0 and 1 or -1", radius_m: 0.25}
+    transitions:
+      - {to: Approach, when: "Perception.ball_age > params.lost_after_s or (Perception.ball_ground_valid and Perception.ball_distance > 0.5)"}
+      - {to: SeekNet, when: "state_time > math.rad(math.abs(orbit_pan)) / 0.2"}
   Kick:
     activate:
       Inertial: {}

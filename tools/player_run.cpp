@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 
 #include "engine/behavior_events.hpp"
@@ -25,6 +26,13 @@ double PlayerRunResult::first_goal_time() const {
 }
 
 namespace {
+
+// CPU time of this thread: what the budget is about, unlike wall time on a shared machine.
+Nanos thread_cpu_nanos() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<Nanos>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
 
 std::string diag_line(const Diagnostic& d) { return d.str(); }
 
@@ -121,9 +129,9 @@ PlayerRunResult run_player(const platform::Scenario& scenario, const PlayerRunOp
       started = true;
     }
     library.apply_pending();  // at the cycle boundary
-    const Nanos t0 = monotonic_nanos();
+    const Nanos t0 = thread_cpu_nanos();
     engine.cycle();
-    frame_cost += static_cast<double>(monotonic_nanos() - t0) / 1e3;
+    frame_cost += static_cast<double>(thread_cpu_nanos() - t0) / 1e3;
     r.hook_calls++;
     if (const auto* f = robot.latest_frame(); f && f->seq != frame_seq) {
       if (frame_seq != 0) r.cost_per_frame_us.push_back(frame_cost);
@@ -139,6 +147,15 @@ PlayerRunResult run_player(const platform::Scenario& scenario, const PlayerRunOp
       stance = robot.stance();
     }
     collect_goals(sim);
+    auto& ball = sim.world().ball();
+    if (opt.throw_in && ball.out && ball.vel.norm() < 0.01) {
+      const auto& f = sim.world().field();
+      const double x = std::clamp(ball.pos.x(), -f.half_length() + 0.3, f.half_length() - 0.3) - 1.0;
+      const double y = std::clamp(ball.pos.y(), -f.half_width() + 0.3, f.half_width() - 0.3);
+      sim.world().place_ball({x, y}, {0, 0});
+      r.throw_ins++;
+      if (log) log->log("throw_in", {{"x", x}, {"y", y}});
+    }
     if (opt.on_cycle) opt.on_cycle(engine, library, sim.time());
   });
   log = nullptr;
@@ -168,7 +185,8 @@ std::string format_summary(const PlayerRunResult& r) {
     s += buf;
     prev = g.t;
   }
-  std::snprintf(buf, sizeof buf, "falls: %d   camera switches: %d\n", r.falls, r.camera_switches);
+  std::snprintf(buf, sizeof buf, "falls: %d   camera switches: %d   throw-ins: %d\n", r.falls, r.camera_switches,
+                r.throw_ins);
   s += buf;
   if (!r.cost_per_frame_us.empty()) {
     std::vector<double> c = r.cost_per_frame_us;

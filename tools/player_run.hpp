@@ -26,6 +26,9 @@ struct PlayerRunOptions {
   platform::sim::RunOptions run;
   bool stop_at_first_goal = false;
   bool kickoff_after_goal = true;  // the referee puts the ball back on the centre spot
+  // The referee puts a ball that went out back in once it has stopped: 0.3 m inside the line it
+  // crossed and 1 m towards the kicking team's own goal (a simplified SPL 2009 throw-in).
+  bool throw_in = true;
   bool watch = false;              // reload edited behaviour files while running (inotify thread)
   // Called after every cycle (tests edit files and reload here).
   std::function<void(Engine&, BehaviorLibrary&, double t)> on_cycle;
@@ -43,6 +46,7 @@ struct PlayerRunResult {
   std::vector<GoalRecord> goals;
   int falls = 0;
   int camera_switches = 0;
+  int throw_ins = 0;
   std::uint64_t cycles = 0, hook_calls = 0;
   std::vector<double> cost_per_frame_us;  // engine CPU per 30 Hz camera cycle
   std::vector<std::string> transitions;   // "Player: LookForBall -> Approach @ 1.2"

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -64,7 +65,7 @@ struct PlayerRun {
   // The first sample at or after time t (the last one if none).
   const Sample& at(double t) const {
     for (const auto& s : trace)
-      if (s.t >= t - 1e-9) return s;
+      if (s.t >= t - 1e-4) return s;  // log times are rounded to microseconds
     return trace.back();
   }
   std::string transitions_text() const {
@@ -107,8 +108,13 @@ inline std::string formatted_output(Engine& e, const char* component, const char
 inline PlayerRun run_traced(const platform::Scenario& scenario, tools::PlayerRunOptions options = {},
                             const std::string& log_dir = {}) {
   PlayerRun run;
-  TempDir tmp;
-  const std::string dir = log_dir.empty() ? tmp.path() : log_dir;
+  // Not a TempDir: the test may hold one (named after the test) for its behaviour files.
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::filesystem::path own = std::filesystem::temp_directory_path() /
+                                    (std::string("activa-log-") + (info ? info->test_suite_name() : "x") + "-" +
+                                     (info ? info->name() : "y"));
+  std::filesystem::create_directories(own);
+  const std::string dir = log_dir.empty() ? own.string() : log_dir;
   options.run.log_path = dir + "/run.jsonl";
   auto user = options.on_cycle;
   options.on_cycle = [&run, user](Engine& engine, BehaviorLibrary& library, double t) {
@@ -137,6 +143,8 @@ inline PlayerRun run_traced(const platform::Scenario& scenario, tools::PlayerRun
     auto j = nlohmann::json::parse(line);
     run.log.push_back({j.value("t", 0.0), j.value("type", ""), j});
   }
+  std::error_code ec;
+  std::filesystem::remove_all(own, ec);
   return run;
 }
 
