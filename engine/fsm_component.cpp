@@ -22,10 +22,12 @@ void FsmComponent::adopt_ports(const FsmProgram& program) {
 
 
 void FsmComponent::declare_ports(const FsmProgram& program, const std::vector<double>* keep) {
-  // Params keep their current values by name across a reload: a parent's modulation stays.
+  // Across a reload a param keeps a value someone set (a parent's modulation); one still at its
+  // old default takes the new default, so editing a default takes effect.
   std::vector<std::pair<std::string, double>> old;
   if (keep)
-    for (std::size_t i = 0; i < inputs().size(); ++i) old.emplace_back(inputs()[i].name, (*keep)[i]);
+    for (std::size_t i = 0; i < inputs().size(); ++i)
+      if ((*keep)[i] != inputs()[i].coerce(inputs()[i].def)) old.emplace_back(inputs()[i].name, (*keep)[i]);
   clear_ports();
   for (const auto& p : program.params) declare_input(p);
   for (const auto& o : program.outputs) declare_output(o);

@@ -43,11 +43,9 @@ TEST_F(Reload, NewParameterValueIsUsedWithoutRestart) {
   ASSERT_EQ(drive.state_name(), "Go");
   cycles(50);
   const double time_in_go = drive.output(drive.output_index("state_time"));
-  dir.write("drive.yaml", replace(kDrive, "default: 0.5", "default: 0.7"));
+  dir.write("drive.yaml", replace(kDrive, "default: 0.5", "default: 0.55"));
   const Diagnostics d = library->reload();
   ASSERT_FALSE(has_errors(d)) << to_text(d);
-  // The component's params keep their running values; the new default applies when nobody
-  // modulates it, so a root-held FSM sees the old value until set: set it as a parent would.
   EXPECT_EQ(library->generation(), 1u);
   cycles(1);  // swapped at this cycle boundary
   EXPECT_EQ(library->generation(), 2u);
@@ -56,6 +54,24 @@ TEST_F(Reload, NewParameterValueIsUsedWithoutRestart) {
   EXPECT_EQ(sensor->starts, 1);
   EXPECT_EQ(motor->starts, 1) << "in both versions: not restarted";
   EXPECT_EQ(transitions.size(), 2u);
+  // The edited default is in effect (nobody modulated it): 0.52 is now below the threshold.
+  EXPECT_DOUBLE_EQ(drive.input(drive.input_index("threshold")), 0.55);
+  sensor->x.set(0.52);
+  cycles(1);
+  EXPECT_EQ(drive.state_name(), "Wait");
+}
+
+TEST_F(Reload, AModulatedParamKeepsItsValue) {
+  dir.write("drive.yaml", kDrive);
+  load();
+  FsmComponent& drive = fsm("Drive");
+  engine.activate(drive);
+  drive.set_input(drive.input_index("threshold"), 0.8);  // as a parent would
+  cycles(1);
+  dir.write("drive.yaml", replace(kDrive, "default: 0.5", "default: 0.55"));
+  ASSERT_FALSE(has_errors(library->reload()));
+  cycles(1);
+  EXPECT_DOUBLE_EQ(drive.input(drive.input_index("threshold")), 0.8);
 }
 
 TEST_F(Reload, ChangedActivationSetStartsAndStopsOnlyTheDifference) {

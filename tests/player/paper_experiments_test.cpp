@@ -151,7 +151,14 @@ KickChoice first_kick(const PlayerRun& run) {
 // The robot faces the side line, the ball at its feet, the sky-blue net it attacks to its right:
 // a lateral kick with the right leg, and the ball leaves to the right.
 TEST(PaperExperiments, NetToTheRightGivesALateralKickWithTheRightLeg) {
-  const PlayerRun run = run_traced(load_test_scenario("kick_net_right"));
+  // The paper's Player kicks at once; ours first walks round the ball to face a net up to
+  // orbit_up_to_deg off. With that set to 0 (as a parent would modulate it), the paper's choice.
+  tools::PlayerRunOptions options;
+  options.on_cycle = [](Engine& engine, BehaviorLibrary&, double) {
+    Component* player = engine.find("Player");
+    player->set_input(player->input_index("orbit_up_to_deg"), 0);
+  };
+  const PlayerRun run = run_traced(load_test_scenario("kick_net_right"), options);
   const KickChoice k = first_kick(run);
   EXPECT_LT(k.net_pan, -65) << "SearchNet saw the net to the right";
   EXPECT_EQ(k.player_kick, "kick_lateral_right");
