@@ -19,6 +19,9 @@ target_compile_options(activa_warnings INTERFACE -Wall -Wextra -Wpedantic -Werro
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 if(ACTIVA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Sanitizer instrumentation makes GCC 12 report std::regex internals (through valijson) as
+  # maybe-uninitialized; the release build keeps the warning.
+  target_compile_options(activa_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

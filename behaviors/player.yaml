@@ -6,7 +6,7 @@ rate_hz: 10
 params:
   goal: {type: enum, values: [blue, yellow], default: blue, doc: "the net to score in"}
   kick_distance_m: {type: number, default: 0.3, min: 0.1, max: 1, doc: "ball distance at which to stop and seek the net"}
-  front_kick_deg: {type: number, default: 25, min: 0, max: 90, doc: "net within this bearing: front kick"}
+  front_kick_deg: {type: number, default: 15, min: 0, max: 90, doc: "net within this bearing: front kick"}
   orbit_up_to_deg: {type: number, default: 110, min: 0, max: 180, doc: "net further off than front_kick_deg but within this: walk round the ball to face it"}
   lost_after_s: {type: number, default: 1.0, min: 0.1, max: 10}
 lua: |

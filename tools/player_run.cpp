@@ -150,7 +150,8 @@ PlayerRunResult run_player(const platform::Scenario& scenario, const PlayerRunOp
     auto& ball = sim.world().ball();
     if (opt.throw_in && ball.out && ball.vel.norm() < 0.01) {
       const auto& f = sim.world().field();
-      const double x = std::clamp(ball.pos.x(), -f.half_length() + 0.3, f.half_length() - 0.3) - 1.0;
+      const double in_x = f.half_length() - 0.3;
+      const double x = std::clamp(std::clamp(ball.pos.x(), -in_x, in_x) - 1.0, -in_x, in_x);
       const double y = std::clamp(ball.pos.y(), -f.half_width() + 0.3, f.half_width() - 0.3);
       sim.world().place_ball({x, y}, {0, 0});
       r.throw_ins++;
