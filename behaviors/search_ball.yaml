@@ -1,6 +1,6 @@
 # yaml-language-server: $schema=../schemas/behavior.schema.json
-# SearchBall (paper 5.5): scan with the head, bottom camera first, switching cameras each sweep;
-# after two sweeps, turn while scanning. It does not look at perception: its parent stops it.
+# SearchBall (paper 5.5): scan with the head, bottom camera first, then the top one; after
+# three sweeps, turn while scanning. It does not look at perception: its parent stops it.
 component: SearchBall
 rate_hz: 10
 params:
@@ -14,15 +14,16 @@ lua: |
     local p = k < 1 and k or 2 - k
     return -100 + 200 * p
   end
-  -- Bottom camera on the first sweep, then alternate.
-  function camera_at(t, period)
-    return math.floor(t / period) % 2 == 0 and 'bottom' or 'top'
-  end
-  -- The bottom camera at tilt 0 sees the ground from 0.3 to 1.2 m, the top one at 12 deg from
-  -- 0.8 m to the horizon: together, no gap.
-  function tilt_at(t, period)
-    return camera_at(t, period) == 'bottom' and 0 or 12
-  end
+  -- Three sweeps: the bottom camera at tilt 0 (0.3 to 1.2 m), the top camera at 12 deg (0.8 m to
+  -- the horizon), then the bottom camera looking down at the feet (to 0.4 m): no gap.
+  local phases = {{'bottom', 0}, {'top', 12}, {'bottom', 25}}
+  function phase_at(t, period) return phases[math.floor(t / period) % 3 + 1] end
+  function camera_at(t, period) return phase_at(t, period)[1] end
+  function tilt_at(t, period) return phase_at(t, period)[2] end
+  -- While turning: a whole turn with the top camera, then one with the bottom camera; switching
+  -- every sweep would look the same way with the same camera on every turn.
+  function turn_camera(t, period) return math.floor(t / period) % 2 == 0 and 'top' or 'bottom' end
+  function turn_tilt(t, period) return turn_camera(t, period) == 'top' and 12 or 0 end
 outputs:
   sweeps: "math.floor(state_time / params.sweep_s)"
 initial: HeadSearch
@@ -32,11 +33,9 @@ states:
       Perception: {camera: "camera_at(state_time, params.sweep_s)"}
       Head: {mode: position, pan_deg: "sweep_pan(state_time, params.sweep_s)", tilt_deg: "tilt_at(state_time, params.sweep_s)"}
     transitions:
-      - {to: BodySearch, when: "state_time >= 2 * params.sweep_s"}
+      - {to: BodySearch, when: "state_time >= 3 * params.sweep_s"}
   BodySearch:
     activate:
-      # Far first: the top camera for a whole turn, then the bottom one. Switching each sweep
-      # while turning would look at the same directions with the same camera every turn.
-      Perception: {camera: "camera_at(state_time + params.turn_camera_s, params.turn_camera_s)"}
-      Head: {mode: position, pan_deg: "sweep_pan(state_time, params.sweep_s) * 0.5", tilt_deg: "tilt_at(state_time + params.turn_camera_s, params.turn_camera_s)"}
+      Perception: {camera: "turn_camera(state_time, params.turn_camera_s)"}
+      Head: {mode: position, pan_deg: "sweep_pan(state_time, params.sweep_s) * 0.5", tilt_deg: "turn_tilt(state_time, params.turn_camera_s)"}
       Body: {v: 0, w: "params.turn"}
