@@ -180,7 +180,10 @@ class Component {
   const StepStats& stats() const { return stats_; }
   Engine* engine() const { return engine_; }
 
-  // What the component does. on_start/on_stop run exactly once per activation.
+  // What the component does. on_prepare runs once, when the host calls Engine::prepare()
+  // before the control loop starts (load files, build tables); on_start/on_stop run exactly
+  // once per activation.
+  virtual void on_prepare(const Context&) {}
   virtual void on_start(const Context&) {}
   virtual void on_stop(const Context&) {}
   virtual void step(const Context& ctx) = 0;

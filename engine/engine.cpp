@@ -175,6 +175,18 @@ void Engine::run_body(Component& c, Nanos now, Nanos& mark) {
   }
 }
 
+void Engine::prepare() {
+  if (unwired_) wire();
+  for (const auto& c : components_) {
+    try {
+      c->on_prepare(context_for(*c, clock_.now()));
+    } catch (const std::exception& e) {
+      c->stats_.errors++;
+      report_error(*c, e.what());
+    }
+  }
+}
+
 void Engine::cycle() {
   if (unwired_) wire();
   ++cycle_;

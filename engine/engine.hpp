@@ -45,6 +45,10 @@ class Engine {
   void release(Component& c) { unhold(nullptr, c); }
   bool root_holds(const Component& c) const;
 
+  // Lets every component load what it needs before the control loop starts (once the services
+  // are provided), so the first cycles do not pay for it.
+  void prepare();
+
   // One cycle at clock.now().
   void cycle();
   std::uint64_t cycles() const { return cycle_; }

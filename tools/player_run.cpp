@@ -124,6 +124,7 @@ PlayerRunResult run_player(const platform::Scenario& scenario, const PlayerRunOp
     clock.set(seconds_to_nanos(sim.time()));
     if (!started) {
       engine.provide<platform::Robot>(&robot);
+      engine.prepare();  // calibration tables and the like, before the first measured cycle
       camera = robot.selected_camera();
       engine.activate(*root);
       started = true;

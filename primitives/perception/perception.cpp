@@ -59,7 +59,10 @@ class Perception : public Component {
   EnumOut<CameraChoice> active_camera = enum_out<CameraChoice>("active_camera", {"bottom", "top"});
   BoolOut frame_fresh = bool_out("frame_fresh", "a new frame was processed in the last step");
 
-  void on_start(const Context& ctx) override {
+  void on_prepare(const Context& ctx) override { load(ctx); }
+  void on_start(const Context& ctx) override { load(ctx); }
+
+  void load(const Context& ctx) {
     if (loaded_) return;
     const auto* settings = ctx.find<PerceptionSettings>();
     const std::string cal = settings && !settings->calibration.empty() ? settings->calibration : default_calibration_path();
@@ -78,7 +81,7 @@ class Perception : public Component {
   }
 
   void step(const Context& ctx) override {
-    if (!loaded_) on_start(ctx);  // a failed start retries, so the error is reported, not a silent blind robot
+    if (!loaded_) load(ctx);  // a failed start retries, so the error is reported, not a silent blind robot
     auto& robot = ctx.get<platform::Robot>();
     const platform::CameraId want = camera == CameraChoice::Top ? platform::CameraId::Top : platform::CameraId::Bottom;
     if (robot.selected_camera() != want) robot.select_camera(want);
