@@ -93,25 +93,34 @@ void write_set(const Files& f, int threshold) {
   }
 }
 
+// The set above loaded into an engine, the top layer active: what a reload replaces.
+struct LoadedSet {
+  Files files;
+  SimClock clock;
+  Engine engine{clock};
+  std::unique_ptr<BehaviorLibrary> lib;
+  int threshold = 30;
+  LoadedSet(const char* dir, benchmark::State& state) : files(dir) {
+    write_set(files, 35);
+    engine.add(std::make_unique<HeadLike>());
+    lib = std::make_unique<BehaviorLibrary>(engine, std::vector<std::string>{files.dir.string()});
+    if (has_errors(lib->load())) state.SkipWithError("load failed");
+    engine.activate(*lib->find("Layer4"));
+    engine.cycle();
+  }
+  void edit() { files.write("follow.yaml", follow(threshold = threshold == 30 ? 40 : 30)); }
+};
+
 // End to end: read the folder, check the set, compile it (off the control loop).
 void BM_ReloadOneEditedFile(benchmark::State& state) {
-  Files f("activa-bench-reload");
-  write_set(f, 35);
-  SimClock clock;
-  Engine engine(clock);
-  engine.add(std::make_unique<HeadLike>());
-  BehaviorLibrary lib(engine, {f.dir.string()});
-  if (has_errors(lib.load())) state.SkipWithError("load failed");
-  engine.activate(*lib.find("Layer4"));
-  engine.cycle();
-  int t = 30;
+  LoadedSet s("activa-bench-reload", state);
   for (auto _ : state) {
     state.PauseTiming();
-    f.write("follow.yaml", follow(t = t == 30 ? 40 : 30));
+    s.edit();
     state.ResumeTiming();
-    lib.reload();
+    s.lib->reload();
     state.PauseTiming();
-    lib.apply_pending();
+    s.lib->apply_pending();
     state.ResumeTiming();
   }
 }
@@ -119,23 +128,14 @@ BENCHMARK(BM_ReloadOneEditedFile)->Unit(benchmark::kMicrosecond);
 
 // Control-loop time at the swap: apply_pending() of a staged, checked set.
 void BM_ReloadSwapOnControlLoop(benchmark::State& state) {
-  Files f("activa-bench-swap");
-  write_set(f, 35);
-  SimClock clock;
-  Engine engine(clock);
-  engine.add(std::make_unique<HeadLike>());
-  BehaviorLibrary lib(engine, {f.dir.string()});
-  if (has_errors(lib.load())) state.SkipWithError("load failed");
-  engine.activate(*lib.find("Layer4"));
-  engine.cycle();
-  int t = 30;
+  LoadedSet s("activa-bench-swap", state);
   for (auto _ : state) {
     state.PauseTiming();
-    f.write("follow.yaml", follow(t = t == 30 ? 40 : 30));
-    lib.reload();
+    s.edit();
+    s.lib->reload();
     state.ResumeTiming();
-    lib.apply_pending();
-    engine.cycle();
+    s.lib->apply_pending();
+    s.engine.cycle();
   }
 }
 BENCHMARK(BM_ReloadSwapOnControlLoop)->Unit(benchmark::kMicrosecond);
@@ -149,28 +149,21 @@ long rss_kib() {
 
 // Memory over 10,000 reloads while the engine cycles.
 void BM_TenThousandReloadsMemory(benchmark::State& state) {
-  Files f("activa-bench-reload-mem");
-  write_set(f, 35);
-  SimClock clock;
-  Engine engine(clock);
-  engine.add(std::make_unique<HeadLike>());
-  BehaviorLibrary lib(engine, {f.dir.string()});
-  if (has_errors(lib.load())) state.SkipWithError("load failed");
-  engine.activate(*lib.find("Layer4"));
+  LoadedSet s("activa-bench-reload-mem", state);
   long after_warmup = 0, end = 0;
   for (auto _ : state) {
     for (int i = 0; i < 10000; ++i) {
       if (i == 500) after_warmup = rss_kib();
-      f.write("follow.yaml", follow(i % 2 ? 30 : 40));
-      lib.reload();
-      lib.apply_pending();
-      engine.cycle();
-      clock.advance(engine.base_period());
+      s.edit();
+      s.lib->reload();
+      s.lib->apply_pending();
+      s.engine.cycle();
+      s.clock.advance(s.engine.base_period());
     }
     end = rss_kib();
   }
   state.counters["rss_growth_kib_after_500"] = static_cast<double>(end - after_warmup);
-  state.counters["reloads_applied"] = static_cast<double>(lib.generation());
+  state.counters["reloads_applied"] = static_cast<double>(s.lib->generation());
 }
 BENCHMARK(BM_TenThousandReloadsMemory)->Iterations(1)->Unit(benchmark::kMillisecond);
 
