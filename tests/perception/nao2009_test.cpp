@@ -17,59 +17,33 @@
 #include "primitives/perception/calibrate.hpp"
 #include "primitives/perception/frame_io.hpp"
 #include "primitives/perception/vision.hpp"
+#include "tests/support/nao2009_dataset.hpp"
 
 namespace activa::perception {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kData = std::string(ACTIVA_SOURCE_DIR) + "/../shared/datasets/nao-2009";
 const std::string kLab = std::string(ACTIVA_SOURCE_DIR) + "/primitives/perception/calibration/nao2009_lab.yaml";
 const std::string kAnnotations =
     std::string(ACTIVA_SOURCE_DIR) + "/primitives/perception/calibration/nao2009_lab.annotations.yaml";
 
-struct IndexRow {
-  std::string frame, split, ball, blue_goal, what;
-};
-struct Label {
-  bool visible = false;
-  double cx = 0, cy = 0;  // preview pixels (320x240)
-};
-
-std::vector<std::vector<std::string>> read_tsv(const std::string& path) {
-  std::vector<std::vector<std::string>> rows;
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> cols;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, '\t')) cols.push_back(c);
-    rows.push_back(cols);
-  }
-  return rows;
-}
+using test::BallLabel;
+using test::IndexRow;
+using test::kData;
 
 class Nao2009 : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!fs::exists(kData + "/INDEX.tsv")) GTEST_SKIP() << "shared dataset not found at " << kData << ": skipping";
+    ACTIVA_SKIP_WITHOUT_DATASET();
     Diagnostics d;
     ASSERT_TRUE(vision.load_calibration(kLab, d)) << (d.empty() ? "" : d[0].str());
-    for (const auto& r : read_tsv(kData + "/INDEX.tsv"))
-      if (r.size() >= 10 && r[0].rfind("bh2009_", 0) == 0) index.push_back({r[0], r[1], r[6], r[8], r[9]});
-    for (const auto& r : read_tsv(kData + "/labels-dev.tsv")) {
-      if (r.size() < 8) continue;
-      Label l;
-      l.visible = r[1] == "1";
-      if (l.visible) l.cx = std::stod(r[6]), l.cy = std::stod(r[7]);
-      labels[r[0]] = l;
-    }
+    index = test::read_index();
+    labels = test::read_labels();
   }
   const Detections& run(const std::string& frame) {
     std::string err;
-    image = load_frame(kData + "/frames/" + frame + ".yuyv", 640, 240, err);
+    image = load_frame(test::frame_path(frame), 640, 240, err);
     EXPECT_TRUE(image) << err;
     static const std::vector<std::uint8_t> none;
     const auto& bytes = image ? image->data : none;
@@ -79,7 +53,7 @@ class Nao2009 : public ::testing::Test {
   Vision vision;
   std::optional<YuyvImage> image;
   std::vector<IndexRow> index;
-  std::map<std::string, Label> labels;
+  std::map<std::string, BallLabel> labels;
 };
 
 struct Score {
@@ -99,7 +73,7 @@ struct Score {
 };
 
 Score evaluate(Nao2009& t, const std::vector<IndexRow>& rows, const std::string& split,
-               const std::map<std::string, Label>& labels, const std::function<const Detections&(const std::string&)>& run) {
+               const std::map<std::string, BallLabel>& labels, const std::function<const Detections&(const std::string&)>& run) {
   Score s;
   for (const auto& r : rows) {
     if (r.split != split) continue;
