@@ -58,7 +58,7 @@ add_subdirectory(examples)
 # initialisers, so they are linked whole (otherwise the linker drops the registrations).
 add_library(activa_all INTERFACE)
 target_link_libraries(activa_all INTERFACE
-  activa_engine activa_platform
+  activa_language activa_platform activa_vision
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,activa_primitives>"
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,activa_examples>"
   activa_runner)

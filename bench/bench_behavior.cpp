@@ -5,10 +5,10 @@
 #include <fstream>
 #include <lua.hpp>
 
-#include "engine/behavior_library.hpp"
-#include "engine/engine.hpp"
-#include "engine/fsm_component.hpp"
-#include "engine/lua_sandbox.hpp"
+#include "engine/language/behavior_library.hpp"
+#include "engine/core/engine.hpp"
+#include "engine/language/fsm_component.hpp"
+#include "engine/language/internal/lua_sandbox.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/engine.hpp"
-#include "engine/introspection.hpp"
+#include "engine/core/engine.hpp"
+#include "engine/core/introspection.hpp"
 
 namespace {
 

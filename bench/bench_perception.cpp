@@ -5,16 +5,17 @@
 #include <filesystem>
 #include <random>
 
-#include "primitives/perception/calibrate.hpp"
-#include "primitives/perception/frame_io.hpp"
-#include "primitives/perception/vision.hpp"
+#include "primitives/vision/calibrate.hpp"
+#include "platform/replay/frame_file.hpp"
+#include "primitives/vision/vision.hpp"
 
 namespace {
 
 using namespace activa::perception;
+namespace platform = activa::platform;
 
-const std::string kSim = std::string(ACTIVA_SOURCE_DIR) + "/primitives/perception/calibration/sim.yaml";
-const std::string kLab = std::string(ACTIVA_SOURCE_DIR) + "/primitives/perception/calibration/nao2009_lab.yaml";
+const std::string kSim = std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration/sim.yaml";
+const std::string kLab = std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration/nao2009_lab.yaml";
 const std::string kFrames = std::string(ACTIVA_SOURCE_DIR) + "/../shared/datasets/nao-2009/frames/";
 
 ColourCalibration calibration(const std::string& path) {
@@ -24,7 +25,7 @@ ColourCalibration calibration(const std::string& path) {
 }
 
 // A 640x480 sim-like frame: sky, carpet from row 150, a line, a goal, a ball, noise.
-YuyvImage synthetic_frame() {
+platform::Frame synthetic_frame() {
   std::vector<std::uint8_t> rgb(640 * 480 * 3);
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0, 6);
@@ -42,7 +43,7 @@ YuyvImage synthetic_frame() {
       p[1] = clamp_byte(c.g + noise(rng));
       p[2] = clamp_byte(c.b + noise(rng));
     }
-  return rgb_to_yuyv(rgb.data(), 640, 480);
+  return platform::rgb_to_frame(rgb.data(), 640, 480);
 }
 
 void BM_ColourTableBuild_Sim(benchmark::State& st) {
@@ -68,7 +69,7 @@ void BM_BallDetection_640x480(benchmark::State& st) {
   v.set_calibration(calibration(kSim));
   const auto img = synthetic_frame();
   const auto stim = static_cast<Stimulus>(st.range(0));
-  for (auto _ : st) benchmark::DoNotOptimize(v.process(img.data.data(), img.data.size(), 640, 480, stim).ball.visible);
+  for (auto _ : st) benchmark::DoNotOptimize(v.process(img.yuyv.data(), img.yuyv.size(), 640, 480, stim).ball.visible);
   st.SetLabel(v.detections().ball.visible ? "ball found" : "NO BALL");
 }
 BENCHMARK(BM_BallDetection_640x480)
@@ -79,7 +80,7 @@ BENCHMARK(BM_BallDetection_640x480)
 
 void BM_RealFrame_640x240(benchmark::State& st) {
   std::string err;
-  const auto img = load_frame(kFrames + "bh2009_img000.yuyv", 640, 240, err);
+  const auto img = platform::read_frame_file(kFrames + "bh2009_img000.yuyv", 640, 240, err);
   if (!img || !std::filesystem::exists(kLab)) {
     st.SkipWithError(("needs ../shared/datasets/nao-2009 and calibration/nao2009_lab.yaml: " + err).c_str());
     return;
@@ -87,7 +88,7 @@ void BM_RealFrame_640x240(benchmark::State& st) {
   Vision v;
   v.set_calibration(calibration(kLab));
   const auto stim = static_cast<Stimulus>(st.range(0));
-  for (auto _ : st) benchmark::DoNotOptimize(v.process(img->data.data(), img->data.size(), 640, 240, stim).ball.visible);
+  for (auto _ : st) benchmark::DoNotOptimize(v.process(img->yuyv.data(), img->yuyv.size(), 640, 240, stim).ball.visible);
   st.SetLabel(v.detections().ball.visible ? "ball found" : "NO BALL");
 }
 BENCHMARK(BM_RealFrame_640x240)
@@ -98,7 +99,7 @@ BENCHMARK(BM_RealFrame_640x240)
 // Issue 7: `calibrate` on the dev split in <= 2 s (annotations -> samples -> table -> report).
 void BM_CalibrateFromAnnotations_Dev(benchmark::State& st) {
   const std::string ann =
-      std::string(ACTIVA_SOURCE_DIR) + "/primitives/perception/calibration/nao2009_lab.annotations.yaml";
+      std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration/nao2009_lab.annotations.yaml";
   if (!std::filesystem::exists(kFrames)) {
     st.SkipWithError("needs ../shared/datasets/nao-2009");
     return;

@@ -6,17 +6,17 @@
 
 #include <filesystem>
 
-#include "engine/engine.hpp"
-#include "platform/replay_robot.hpp"
-#include "primitives/perception/calibrate.hpp"
-#include "primitives/perception/perception_settings.hpp"
+#include "engine/core/engine.hpp"
+#include "platform/replay/replay_robot.hpp"
+#include "primitives/vision/calibrate.hpp"
+#include "primitives/perception_settings.hpp"
 
 namespace {
 
 using namespace activa;
 
 const std::string kData = std::string(ACTIVA_SOURCE_DIR) + "/../shared/datasets/nao-2009";
-const std::string kCal = std::string(ACTIVA_SOURCE_DIR) + "/primitives/perception/calibration";
+const std::string kCal = std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration";
 
 // One engine cycle a frame; the frame is decoded once (cache) and re-delivered as a new image, so
 // what is measured is the component's step: camera check, vision pipeline, publishing the ports.

@@ -1,7 +1,9 @@
-# activa_platform: the Robot interface, kinematics, movement files, and the embedded simulator.
+# activa_platform: the Robot interface, kinematics, configs, movement files, and one folder per
+# backend: sim/ (the embedded simulator) and replay/ (logged frames).
 file(GLOB platform_srcs CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/replay/*.cpp)
 add_library(activa_platform STATIC ${platform_srcs})
 target_include_directories(activa_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
@@ -22,7 +24,7 @@ endif()
 target_include_directories(activa_platform SYSTEM PUBLIC ${activa_opencv_include})
 
 target_link_libraries(activa_platform
-  PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${activa_opencv_libs}
+  PUBLIC activa_files Eigen3::Eigen ${activa_opencv_libs}
   PRIVATE activa_warnings)
 # Where the default robot/field/sim configs and the movement files live, so programs find
 # them from any working directory.

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "platform/yaml_util.hpp"
+#include "engine/files/yaml_reader.hpp"
 
 namespace activa::platform {
 namespace {
@@ -216,9 +216,10 @@ Loaded<SimParams> load_sim_params(const std::string& path) {
   auto rgb = [&](const char* key) {
     Rgb v{};
     const auto n = r.numbers(col, key, 3);
+    std::uint8_t* channel[3] = {&v.r, &v.g, &v.b};
     for (int i = 0; i < 3; ++i) {
       if (n[i] < 0 || n[i] > 255) r.error(col[key], std::string("colour '") + key + "' components must be 0..255");
-      v[i] = static_cast<std::uint8_t>(std::clamp(n[i], 0.0, 255.0));
+      *channel[i] = static_cast<std::uint8_t>(std::clamp(n[i], 0.0, 255.0));
     }
     return v;
   };
@@ -257,15 +258,6 @@ std::string default_sim_params_path() { return platform_dir() + "/config/sim_def
 
 Loaded<SimSetup> load_default_sim_setup() {
   return load_sim_setup(default_robot_config_path(), default_field_config_path(), default_sim_params_path());
-}
-
-std::array<std::uint8_t, 3> rgb_to_yuv(const Rgb& c) {
-  const double R = c[0], G = c[1], B = c[2];
-  const double y = 0.299 * R + 0.587 * G + 0.114 * B;
-  const double u = 128.0 + 0.564 * (B - y);
-  const double v = 128.0 + 0.713 * (R - y);
-  auto q = [](double x) { return static_cast<std::uint8_t>(std::clamp(std::lround(x), 0L, 255L)); };
-  return {q(y), q(u), q(v)};
 }
 
 }  // namespace activa::platform

@@ -8,8 +8,9 @@
 #include <map>
 #include <string>
 
-#include "platform/diagnostics.hpp"
+#include "engine/files/result.hpp"
 #include "platform/robot.hpp"
+#include "platform/yuv.hpp"
 
 namespace activa::platform {
 
@@ -118,8 +119,6 @@ struct FieldConfig {
   double ball_radius() const { return ball_diameter / 2; }
 };
 
-using Rgb = std::array<std::uint8_t, 3>;
-
 struct Colours {
   Rgb ball{}, carpet{}, line{}, yellow{}, sky_blue{}, wall{}, robot_body{}, robot_shade{}, team_red{}, team_blue{};
 };
@@ -152,8 +151,5 @@ std::string default_robot_config_path();  // nao_v32.yaml
 std::string default_field_config_path();  // field_spl2009.yaml
 std::string default_sim_params_path();    // sim_default.yaml
 Loaded<SimSetup> load_default_sim_setup();
-
-// BT.601 full-range YUV of an RGB colour, exactly as the renderer converts it.
-std::array<std::uint8_t, 3> rgb_to_yuv(const Rgb& rgb);
 
 }  // namespace activa::platform

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/component.hpp"
-#include "engine/registry.hpp"
+#include "engine/core/component.hpp"
+#include "engine/core/registry.hpp"
 #include "platform/robot.hpp"
 #include "primitives/motion_library.hpp"
 

@@ -1,7 +1,7 @@
 // GoStraight (paper 5.2.1, Fig. 21): walks straight at a modulated fraction of the platform
 // walk's maximum speed. Body activates it when v != 0; it may also be used on its own.
-#include "engine/component.hpp"
-#include "engine/registry.hpp"
+#include "engine/core/component.hpp"
+#include "engine/core/registry.hpp"
 #include "platform/robot.hpp"
 
 namespace activa::primitives {

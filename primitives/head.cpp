@@ -14,8 +14,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/component.hpp"
-#include "engine/registry.hpp"
+#include "engine/core/component.hpp"
+#include "engine/core/registry.hpp"
 #include "platform/robot.hpp"
 
 namespace activa::primitives {

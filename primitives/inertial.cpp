@@ -2,8 +2,8 @@
 // The Player's Fallen transition reads it; it touches nothing.
 #include <cmath>
 
-#include "engine/component.hpp"
-#include "engine/registry.hpp"
+#include "engine/core/component.hpp"
+#include "engine/core/registry.hpp"
 #include "platform/robot.hpp"
 
 namespace activa {

@@ -3,8 +3,8 @@
 // design, never combines. The Player uses it to face the net before a front kick.
 #include <cmath>
 
-#include "engine/component.hpp"
-#include "engine/registry.hpp"
+#include "engine/core/component.hpp"
+#include "engine/core/registry.hpp"
 #include "platform/robot.hpp"
 
 namespace activa::primitives {

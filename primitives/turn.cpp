@@ -1,7 +1,7 @@
 // Turn (paper 5.2.1, Fig. 21): turns on the spot at a modulated fraction of the platform walk's
 // maximum turn rate. Body activates it when v = 0 and w != 0.
-#include "engine/component.hpp"
-#include "engine/registry.hpp"
+#include "engine/core/component.hpp"
+#include "engine/core/registry.hpp"
 #include "platform/robot.hpp"
 
 namespace activa::primitives {

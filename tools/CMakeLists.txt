@@ -1,7 +1,8 @@
 # The closed-loop runner is a library: `activa sim`, the acceptance tests and the benchmarks use it.
-add_library(activa_runner STATIC player_run.cpp)
+file(GLOB runner_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runner/*.cpp)
+add_library(activa_runner STATIC ${runner_srcs})
 target_include_directories(activa_runner PUBLIC ${ACTIVA_SOURCE_DIR})
-target_link_libraries(activa_runner PUBLIC activa_engine activa_platform PRIVATE activa_warnings)
+target_link_libraries(activa_runner PUBLIC activa_language activa_platform activa_vision PRIVATE activa_warnings)
 target_compile_definitions(activa_runner PRIVATE ACTIVA_SOURCE_DIR="${ACTIVA_SOURCE_DIR}")
 
 file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)

@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "primitives/perception/calibrate.hpp"
+#include "primitives/vision/calibrate.hpp"
 #include "tools/command.hpp"
 
 namespace {
@@ -47,7 +47,7 @@ const activa::tools::CommandRegistrar reg([](CLI::App& app) {
   auto frames = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   sub->add_option("annotations,--annotations", *annotations,
-                  "annotation YAML: frames, classes, regions (format: primitives/perception/calibrate.hpp)")
+                  "annotation YAML: frames, classes, regions (format: primitives/vision/calibrate.hpp)")
       ->required();
   sub->add_option("--frames", *frames, "folder of the frames (default: the file's `frames:` key, else its folder)");
   sub->add_option("--out,-o", *out, "calibration file to write (default: stdout, report on stderr)");

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/behavior_check.hpp"
+#include "engine/language/behavior_check.hpp"
 #include "tools/command.hpp"
 
 namespace {

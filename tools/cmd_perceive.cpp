@@ -1,7 +1,7 @@
 // `activa perceive --calibration FILE [--size WxH] [--stimulus S] [--annotate DIR] FRAMES...`:
 // runs the Perception component, through an Engine, on logged frames replayed by
 // platform::ReplayRobot -- the same component and code path as on the robot. Prints one JSON
-// object per line per frame (format: primitives/perception/detections_json.hpp); pixels are in
+// object per line per frame (format: primitives/vision/detections_json.hpp); pixels are in
 // the input image's own grid, x/y the paper's normalised [-1, 1] coordinates.
 //
 // The component exposes only some results as ports; the boxes, posts and horizon come from the
@@ -17,14 +17,14 @@
 #include <string>
 #include <vector>
 
-#include "engine/engine.hpp"
-#include "platform/replay_robot.hpp"
-#include "primitives/perception/annotate.hpp"
-#include "primitives/perception/calibration.hpp"
-#include "primitives/perception/detections_json.hpp"
-#include "primitives/perception/perception_observer.hpp"
-#include "primitives/perception/perception_settings.hpp"
-#include "primitives/perception/vision.hpp"
+#include "engine/core/engine.hpp"
+#include "platform/replay/replay_robot.hpp"
+#include "primitives/vision/annotate.hpp"
+#include "primitives/vision/calibration.hpp"
+#include "primitives/vision/detections_json.hpp"
+#include "primitives/perception_observer.hpp"
+#include "primitives/perception_settings.hpp"
+#include "primitives/vision/vision.hpp"
 #include "tools/command.hpp"
 
 namespace {
@@ -157,7 +157,7 @@ void run_perceive(const PerceiveArgs& a) {
 const tools::CommandRegistrar reg([](CLI::App& app) {
   auto* sub = app.add_subcommand("perceive", "Run Perception on logged frames (raw YUYV, PNG, JPEG); one JSON line a frame");
   auto a = std::make_shared<PerceiveArgs>();
-  sub->add_option("--calibration,-c", a->calibration, "colour calibration YAML (primitives/perception/calibration/)")
+  sub->add_option("--calibration,-c", a->calibration, "colour calibration YAML (primitives/vision/calibration/)")
       ->required();
   sub->add_option("--size", a->size, "size of raw YUYV frames, WxH (e.g. 640x240); PNG/JPEG carry their own");
   sub->add_option("--stimulus", a->stimulus, "what Perception computes (default: everything = ball and goals)")

@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "tools/command.hpp"
-#include "tools/player_run.hpp"
+#include "tools/runner/player_run.hpp"
 
 namespace activa::tools {
 namespace {

@@ -4,7 +4,7 @@
 #include <random>
 
 #include "tools/command.hpp"
-#include "tools/player_run.hpp"
+#include "tools/runner/player_run.hpp"
 
 namespace activa::tools {
 namespace {

@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 data=../shared/datasets/nao-2009
 bin=build/activa
-cal=primitives/perception/calibration/nao2009_lab.yaml
+cal=primitives/vision/calibration/nao2009_lab.yaml
 [[ -f $data/INDEX.tsv ]] || { echo "$data: no such dataset (it stays in the shared folder)" >&2; exit 1; }
 [[ -x $bin ]] || { echo "$bin: not built (cmake --build build --target activa)" >&2; exit 1; }
 

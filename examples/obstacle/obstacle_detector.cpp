@@ -1,7 +1,7 @@
 // The paper's first example of a component (section 4): is there an obstacle closer than D mm
 // in front of the robot, on its left or on its right? Reads the two chest sonars.
-#include "engine/component.hpp"
-#include "engine/registry.hpp"
+#include "engine/core/component.hpp"
+#include "engine/core/registry.hpp"
 #include "platform/robot.hpp"
 
 namespace activa::examples {

@@ -16,8 +16,8 @@ constexpr int kMaxPoly = 24;
 constexpr std::size_t kNoiseSize = 1 << 20;  // > one frame's bytes, so noise does not repeat in a frame
 
 cv::Scalar yuv(const Rgb& rgb) {
-  const auto v = rgb_to_yuv(rgb);
-  return cv::Scalar(v[0], v[1], v[2]);
+  const Yuv v = rgb_to_yuv(rgb);
+  return cv::Scalar(v.y, v.u, v.v);
 }
 
 }  // namespace

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "platform/diagnostics.hpp"
+#include "engine/files/result.hpp"
 #include "platform/event_log.hpp"
-#include "platform/scenario.hpp"
+#include "platform/sim/scenario.hpp"
 #include "platform/sim/simulator.hpp"
 
 namespace activa::platform::sim {

@@ -8,8 +8,8 @@
 
 #include "platform/config.hpp"
 #include "platform/event_log.hpp"
-#include "platform/replay.hpp"
-#include "platform/scenario.hpp"
+#include "platform/sim/run_pictures.hpp"
+#include "platform/sim/scenario.hpp"
 #include "platform/sim/sim_robot.hpp"
 #include "platform/sim/world.hpp"
 

@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/behavior_events.hpp"
-#include "engine/behavior_library.hpp"
-#include "engine/engine.hpp"
-#include "engine/fsm_component.hpp"
+#include "engine/language/behavior_events.hpp"
+#include "engine/language/behavior_library.hpp"
+#include "engine/core/engine.hpp"
+#include "engine/language/fsm_component.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/support/test_components.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <lua.hpp>
 
-#include "engine/lua_sandbox.hpp"
+#include "engine/language/internal/lua_sandbox.hpp"
 #include "tests/behavior/fixture.hpp"
 
 namespace activa::test {

@@ -1,7 +1,7 @@
 // The checker tests' own C++ components, so the data files in tests/data/{good,bad} do not
 // depend on which primitives happen to exist. Registered, so Catalogue::registered() has them.
-#include "engine/component.hpp"
-#include "engine/registry.hpp"
+#include "engine/core/component.hpp"
+#include "engine/core/registry.hpp"
 
 namespace activa::test {
 namespace {

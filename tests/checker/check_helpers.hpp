@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/behavior_check.hpp"
+#include "engine/language/behavior_check.hpp"
 
 namespace activa::test {
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <functional>
 
-#include "engine/schema_check.hpp"
+#include "engine/language/internal/schema_check.hpp"
 #include "tests/checker/check_helpers.hpp"
 
 namespace activa::test {

@@ -1,7 +1,7 @@
 // Activation is reference counted; releasing cascades; start/stop run once per activation.
 #include <gtest/gtest.h>
 
-#include "engine/engine.hpp"
+#include "engine/core/engine.hpp"
 #include "tests/support/probe.hpp"
 
 namespace activa {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "engine/engine.hpp"
-#include "engine/introspection.hpp"
+#include "engine/core/engine.hpp"
+#include "engine/core/introspection.hpp"
 #include "tests/support/probe.hpp"
 
 namespace activa {

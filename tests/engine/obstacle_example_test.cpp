@@ -1,7 +1,7 @@
 // The paper's ultrasound obstacle detector, the first custom component of examples/.
 #include <gtest/gtest.h>
 
-#include "engine/engine.hpp"
+#include "engine/core/engine.hpp"
 #include "tests/support/fake_robot.hpp"
 
 namespace activa {

@@ -2,7 +2,7 @@
 // modulators before the modulated; bodies are gated by each component's own rate.
 #include <gtest/gtest.h>
 
-#include "engine/engine.hpp"
+#include "engine/core/engine.hpp"
 #include "tests/support/probe.hpp"
 
 namespace activa {

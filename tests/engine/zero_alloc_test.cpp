@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <new>
 
-#include "engine/engine.hpp"
+#include "engine/core/engine.hpp"
 #include "tests/support/probe.hpp"
 
 namespace {

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "primitives/perception/calibrate.hpp"
-#include "primitives/perception/vision.hpp"
+#include "primitives/vision/calibrate.hpp"
+#include "primitives/vision/vision.hpp"
 #include "synthetic_image.hpp"
 
 namespace activa::perception {

@@ -1,8 +1,8 @@
 // Every calibration error names the file, the 1-based line and column, and the offending text.
 #include <gtest/gtest.h>
 
-#include "primitives/perception/calibration.hpp"
-#include "primitives/perception/vision.hpp"
+#include "primitives/vision/calibration.hpp"
+#include "primitives/vision/vision.hpp"
 
 namespace activa::perception {
 namespace {
@@ -89,7 +89,7 @@ TEST(CalibrationErrors, AllErrorsReportedNotJustTheFirst) {
 TEST(CalibrationErrors, VisionKeepsThePreviousCalibrationOnABadFile) {
   Vision v;
   Diagnostics d;
-  ASSERT_TRUE(v.load_calibration(std::string(ACTIVA_SOURCE_DIR) + "/primitives/perception/calibration/sim.yaml", d));
+  ASSERT_TRUE(v.load_calibration(std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration/sim.yaml", d));
   const auto before = v.table().classify(146, 45, 205);
   EXPECT_FALSE(v.load_calibration("/nonexistent.yaml", d));
   EXPECT_EQ(v.table().classify(146, 45, 205), before);

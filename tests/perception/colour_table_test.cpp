@@ -6,7 +6,7 @@
 
 #include <chrono>
 
-#include "primitives/perception/colour_table.hpp"
+#include "primitives/vision/colour_table.hpp"
 #include "synthetic_image.hpp"
 
 namespace activa::perception {

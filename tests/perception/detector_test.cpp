@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "primitives/perception/vision.hpp"
+#include "primitives/vision/vision.hpp"
 #include "synthetic_image.hpp"
 
 namespace activa::perception {
@@ -221,7 +221,7 @@ TEST_F(DetectorTest, TinyImagesDoNotCrash) {
 
 #include <nlohmann/json.hpp>
 
-#include "primitives/perception/detections_json.hpp"
+#include "primitives/vision/detections_json.hpp"
 
 namespace activa::perception {
 namespace {

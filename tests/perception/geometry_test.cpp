@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "primitives/perception/geometry.hpp"
+#include "primitives/vision/geometry.hpp"
 
 namespace activa::perception {
 namespace {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "primitives/perception/horizon.hpp"
+#include "primitives/vision/horizon.hpp"
 #include "synthetic_image.hpp"
 
 namespace activa::perception {

@@ -14,9 +14,9 @@
 #include <map>
 #include <sstream>
 
-#include "primitives/perception/calibrate.hpp"
-#include "primitives/perception/frame_io.hpp"
-#include "primitives/perception/vision.hpp"
+#include "primitives/vision/calibrate.hpp"
+#include "platform/replay/frame_file.hpp"
+#include "primitives/vision/vision.hpp"
 #include "tests/support/nao2009_dataset.hpp"
 
 namespace activa::perception {
@@ -24,9 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kLab = std::string(ACTIVA_SOURCE_DIR) + "/primitives/perception/calibration/nao2009_lab.yaml";
+const std::string kLab = std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration/nao2009_lab.yaml";
 const std::string kAnnotations =
-    std::string(ACTIVA_SOURCE_DIR) + "/primitives/perception/calibration/nao2009_lab.annotations.yaml";
+    std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration/nao2009_lab.annotations.yaml";
 
 using test::BallLabel;
 using test::IndexRow;
@@ -43,15 +43,15 @@ class Nao2009 : public ::testing::Test {
   }
   const Detections& run(const std::string& frame) {
     std::string err;
-    image = load_frame(test::frame_path(frame), 640, 240, err);
+    image = platform::read_frame_file(test::frame_path(frame), 640, 240, err);
     EXPECT_TRUE(image) << err;
     static const std::vector<std::uint8_t> none;
-    const auto& bytes = image ? image->data : none;
+    const auto& bytes = image ? image->yuyv : none;
     return vision.process(bytes.data(), bytes.size(), 640, 240, Stimulus::Everything);
   }
 
   Vision vision;
-  std::optional<YuyvImage> image;
+  std::optional<platform::Frame> image;
   std::vector<IndexRow> index;
   std::map<std::string, BallLabel> labels;
 };
@@ -157,7 +157,7 @@ TEST_F(Nao2009, OneFrameTakesLessThanHalfAMillisecond) {
   ACTIVA_SKIP_UNLESS_TIMING_BUILD();
   run("bh2009_img000");
   const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < 50; ++i) vision.process(image->data.data(), image->data.size(), 640, 240, Stimulus::Ball);
+  for (int i = 0; i < 50; ++i) vision.process(image->yuyv.data(), image->yuyv.size(), 640, 240, Stimulus::Ball);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 50;
   EXPECT_LT(ms, 0.5 * 4);  // loose here (shared machine, any build type); the bench measures it properly
 }
@@ -176,11 +176,11 @@ TEST(KouretesYellowGoal, CalibratedFromItselfFindsTheGoalAndBothBalls) {
   Vision v;
   Diagnostics d;
   ASSERT_TRUE(v.load_calibration(
-      std::string(ACTIVA_SOURCE_DIR) + "/primitives/perception/calibration/kouretes_yellow.yaml", d));
+      std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration/kouretes_yellow.yaml", d));
   std::string err;
-  const auto img = load_frame(png, 0, 0, err);
+  const auto img = platform::read_frame_file(png, 0, 0, err);
   ASSERT_TRUE(img) << err;
-  const Detections& det = v.process(img->data.data(), img->data.size(), img->width, img->height, Stimulus::Everything);
+  const Detections& det = v.process(img->yuyv.data(), img->yuyv.size(), img->width, img->height, Stimulus::Everything);
   ASSERT_TRUE(det.yellow_goal.visible);
   EXPECT_TRUE(det.yellow_goal.posts_visible);
   EXPECT_NEAR(det.yellow_goal.left_post.x, 236, 6);

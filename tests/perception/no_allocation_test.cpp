@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <new>
 
-#include "primitives/perception/vision.hpp"
+#include "primitives/vision/vision.hpp"
 #include "synthetic_image.hpp"
 
 namespace {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "primitives/perception/segmentation.hpp"
+#include "primitives/vision/segmentation.hpp"
 #include "synthetic_image.hpp"
 
 namespace activa::perception {

@@ -10,8 +10,8 @@
 #include <random>
 
 #include "platform/sim/simulator.hpp"
-#include "primitives/perception/geometry.hpp"
-#include "primitives/perception/vision.hpp"
+#include "primitives/vision/geometry.hpp"
+#include "primitives/vision/vision.hpp"
 
 namespace activa::perception {
 namespace {
@@ -33,7 +33,7 @@ class SimAccuracy : public ::testing::Test {
     sim->add_robot(Eigen::Vector3d(2.2, -0.3, 3.0), platform::sim::Team::Blue);
     Diagnostics d;
     ASSERT_TRUE(vision.load_calibration(
-        std::string(ACTIVA_SOURCE_DIR) + "/primitives/perception/calibration/sim.yaml", d));
+        std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration/sim.yaml", d));
   }
 
   // Renders what camera `cam` sees with the robot at `pose` (x, y, theta) and the head at

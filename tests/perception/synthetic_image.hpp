@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "primitives/perception/image.hpp"
-#include "primitives/perception/yuv.hpp"
+#include "primitives/vision/image.hpp"
+#include "platform/yuv.hpp"
 
 namespace activa::perception::testing {
 
@@ -44,6 +44,6 @@ inline Yuv yellow() { return rgb_to_yuv({230, 210, 20}); }
 inline Yuv blue() { return rgb_to_yuv({40, 170, 240}); }
 inline Yuv sky() { return {40, 128, 128}; }  // dark, unclassified background
 
-inline std::string sim_calibration() { return std::string(ACTIVA_SOURCE_DIR) + "/primitives/perception/calibration/sim.yaml"; }
+inline std::string sim_calibration() { return std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration/sim.yaml"; }
 
 }  // namespace activa::perception::testing

@@ -10,21 +10,18 @@ namespace activa::platform {
 namespace {
 using namespace testing;
 
-struct Yuv {
-  int y, u, v;
-};
 
 Yuv pixel(const Frame& f, int col, int row) {
   const std::size_t i = (static_cast<std::size_t>(row) * f.width + (col & ~1)) * 2;
   return Yuv{f.yuyv[i + (col & 1 ? 2 : 0)], f.yuyv[i + 1], f.yuyv[i + 3]};
 }
 
-bool near(const Yuv& p, const std::array<std::uint8_t, 3>& c, int tol) {
-  return std::abs(p.y - c[0]) <= tol && std::abs(p.u - c[1]) <= tol && std::abs(p.v - c[2]) <= tol;
+bool near(const Yuv& p, const Yuv& c, int tol) {
+  return std::abs(p.y - c.y) <= tol && std::abs(p.u - c.u) <= tol && std::abs(p.v - c.v) <= tol;
 }
 
 // Centroid (continuous image coordinates) of the pixels of one colour.
-Eigen::Vector2d centroid(const Frame& f, const std::array<std::uint8_t, 3>& c, int& count) {
+Eigen::Vector2d centroid(const Frame& f, const Yuv& c, int& count) {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   count = 0;
   for (int r = 0; r < f.height; ++r)
@@ -147,11 +144,11 @@ TEST(Render, ColourClassesAreSeparableInYuv) {
   const char* names[] = {"ball", "carpet", "line", "yellow", "sky_blue", "wall"};
   for (int i = 0; i < 6; ++i) {
     const auto a = rgb_to_yuv(classes[i]);
-    std::printf("%-9s RGB (%3d,%3d,%3d) -> YUV (%3d,%3d,%3d)\n", names[i], classes[i][0], classes[i][1], classes[i][2], a[0],
-                a[1], a[2]);
+    std::printf("%-9s RGB (%3d,%3d,%3d) -> YUV (%3d,%3d,%3d)\n", names[i], classes[i].r, classes[i].g, classes[i].b, a.y,
+                a.u, a.v);
     for (int j = i + 1; j < 6; ++j) {
       const auto b = rgb_to_yuv(classes[j]);
-      const int d = std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
+      const int d = std::max({std::abs(a.y - b.y), std::abs(a.u - b.u), std::abs(a.v - b.v)});
       EXPECT_GE(d, 20) << names[i] << " vs " << names[j];  // > 6 sigma of the default noise
     }
   }

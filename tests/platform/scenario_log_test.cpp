@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "platform/event_log.hpp"
-#include "platform/replay.hpp"
-#include "platform/scenario.hpp"
+#include "platform/sim/run_pictures.hpp"
+#include "platform/sim/scenario.hpp"
 #include "platform/sim/run_scenario.hpp"
 #include "sim_fixture.hpp"
 

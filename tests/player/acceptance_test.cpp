@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tools/player_run.hpp"
+#include "tools/runner/player_run.hpp"
 
 namespace activa::test {
 namespace {

@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "engine/behavior_library.hpp"
-#include "engine/engine.hpp"
-#include "engine/fsm_component.hpp"
-#include "platform/scenario.hpp"
+#include "engine/language/behavior_library.hpp"
+#include "engine/core/engine.hpp"
+#include "engine/language/fsm_component.hpp"
+#include "platform/sim/scenario.hpp"
 #include "platform/sim/sim_robot.hpp"
 #include "tests/support/temp_dir.hpp"
-#include "tools/player_run.hpp"
+#include "tools/runner/player_run.hpp"
 
 namespace activa::test {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/engine.hpp"
-#include "engine/registry.hpp"
+#include "engine/core/engine.hpp"
+#include "engine/core/registry.hpp"
 #include "platform/robot.hpp"
 
 namespace activa::test {

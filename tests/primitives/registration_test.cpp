@@ -1,8 +1,8 @@
 // Each primitive is registered under its class name and found by name in an engine.
 #include <gtest/gtest.h>
 
-#include "engine/engine.hpp"
-#include "engine/registry.hpp"
+#include "engine/core/engine.hpp"
+#include "engine/core/registry.hpp"
 
 namespace activa {
 namespace {

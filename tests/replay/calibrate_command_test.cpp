@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "primitives/perception/calibrate.hpp"
+#include "primitives/vision/calibrate.hpp"
 #include "tests/replay/replay_support.hpp"
 #include "tests/support/temp_dir.hpp"
 

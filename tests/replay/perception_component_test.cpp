@@ -6,11 +6,11 @@
 
 #include <cmath>
 
-#include "engine/engine.hpp"
-#include "primitives/perception/geometry.hpp"
-#include "primitives/perception/perception_observer.hpp"
-#include "primitives/perception/perception_settings.hpp"
-#include "primitives/perception/vision.hpp"
+#include "engine/core/engine.hpp"
+#include "primitives/vision/geometry.hpp"
+#include "primitives/perception_observer.hpp"
+#include "primitives/perception_settings.hpp"
+#include "primitives/vision/vision.hpp"
 #include "tests/perception/synthetic_image.hpp"
 #include "tests/support/fake_robot.hpp"
 #include "tests/support/temp_dir.hpp"

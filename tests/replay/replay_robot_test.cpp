@@ -4,7 +4,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "platform/replay_robot.hpp"
+#include "platform/replay/replay_robot.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace activa::platform {
@@ -76,9 +76,9 @@ TEST(ReplayRobot, PngIsConvertedToYuyv) {
   EXPECT_EQ(f->width, 10);
   EXPECT_EQ(f->height, 6);
   const auto yuv = rgb_to_yuv({255, 110, 0});
-  EXPECT_EQ(f->yuyv[0], yuv[0]);
-  EXPECT_EQ(f->yuyv[1], yuv[1]);
-  EXPECT_EQ(f->yuyv[3], yuv[2]);
+  EXPECT_EQ(f->yuyv[0], yuv.y);
+  EXPECT_EQ(f->yuyv[1], yuv.u);
+  EXPECT_EQ(f->yuyv[3], yuv.v);
 }
 
 TEST(ReplayRobot, BadFilesAreNamedWithAReasonAndTheReplayGoesOn) {

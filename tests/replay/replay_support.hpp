@@ -15,18 +15,18 @@
 #include <string>
 #include <vector>
 
-#include "engine/engine.hpp"
-#include "platform/replay_robot.hpp"
-#include "primitives/perception/perception_observer.hpp"
+#include "engine/core/engine.hpp"
+#include "platform/replay/replay_robot.hpp"
+#include "primitives/perception_observer.hpp"
 #include "tests/support/nao2009_dataset.hpp"
-#include "primitives/perception/perception_settings.hpp"
-#include "primitives/perception/vision.hpp"
+#include "primitives/perception_settings.hpp"
+#include "primitives/vision/vision.hpp"
 
 namespace activa::replay_test {
 
 namespace fs = std::filesystem;
 
-inline const std::string kCalibrationDir = std::string(ACTIVA_SOURCE_DIR) + "/primitives/perception/calibration";
+inline const std::string kCalibrationDir = std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration";
 using test::BallLabel;
 using test::frame_path;
 using test::IndexRow;

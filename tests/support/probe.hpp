@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/component.hpp"
+#include "engine/core/component.hpp"
 
 namespace activa::test {
 

@@ -2,7 +2,7 @@
 // Motor whose inputs a state machine modulates.
 #pragma once
 
-#include "engine/component.hpp"
+#include "engine/core/component.hpp"
 
 namespace activa::test {
 

@@ -1,0 +1,166 @@
+#include "engine/core/component.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/core/engine.hpp"
+
+namespace activa {
+
+namespace {
+Nanos period_of(double hz) { return hz > 0.0 ? seconds_to_nanos(1.0 / hz) : 0; }
+
+int index_of(const std::vector<PortSpec>& ports, std::string_view name) {
+  for (std::size_t i = 0; i < ports.size(); ++i)
+    if (ports[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+}  // namespace
+
+double StepStats::effective_hz() const {
+  if (runs_this_activation < 2 || last_run <= first_run) return 0.0;
+  return static_cast<double>(runs_this_activation - 1) / nanos_to_seconds(last_run - first_run);
+}
+
+void NumberIn::set(double v) { c_->set_input(i_, v); }
+
+Component& ChildRef::component() const {
+  Component* c = owner_->child_decls_[static_cast<std::size_t>(i_)].resolved;
+  if (!c)
+    throw std::logic_error(owner_->name() + ": child '" + owner_->child_decls_[static_cast<std::size_t>(i_)].name +
+                           "' used before the engine wired it");
+  return *c;
+}
+
+Component::Component(std::string name, double rate_hz)
+    : name_(std::move(name)), default_rate_hz_(rate_hz), rate_hz_(rate_hz), period_(period_of(rate_hz)) {}
+
+Component::~Component() = default;
+
+int Component::input_index(std::string_view name) const { return index_of(input_specs_, name); }
+int Component::output_index(std::string_view name) const { return index_of(output_specs_, name); }
+
+void Component::set_input(int i, double v) {
+  const auto k = static_cast<std::size_t>(i);
+  inputs_[k] = input_specs_[k].coerce(v);
+}
+
+int Component::declare_input(PortSpec spec) {
+  if (input_index(spec.name) >= 0) throw std::logic_error(name_ + ": input '" + spec.name + "' declared twice");
+  inputs_.push_back(spec.coerce(spec.def));
+  input_specs_.push_back(std::move(spec));
+  return static_cast<int>(input_specs_.size() - 1);
+}
+
+int Component::declare_output(PortSpec spec) {
+  if (output_index(spec.name) >= 0) throw std::logic_error(name_ + ": output '" + spec.name + "' declared twice");
+  outputs_.push_back(spec.type == PortType::Number ? 0.0 : spec.coerce(spec.def));
+  output_specs_.push_back(std::move(spec));
+  return static_cast<int>(output_specs_.size() - 1);
+}
+
+void Component::clear_ports() {
+  input_specs_.clear();
+  output_specs_.clear();
+  inputs_.clear();
+  outputs_.clear();
+}
+
+int Component::declare_child(std::string name, Role role) {
+  child_decls_.push_back({std::move(name), role, nullptr});
+  if (engine_) engine_->mark_unwired();
+  return static_cast<int>(child_decls_.size() - 1);
+}
+
+void Component::set_default_rate(double hz) {
+  const bool overridden = rate_hz_ != default_rate_hz_;
+  default_rate_hz_ = hz;
+  if (!overridden) {
+    rate_hz_ = hz;
+    period_ = period_of(hz);
+  }
+}
+
+void Component::clear_children() { child_decls_.clear(); }
+
+NumberIn Component::number_in(std::string name, double def, double min, double max, std::string doc) {
+  PortSpec p;
+  p.name = std::move(name);
+  p.type = PortType::Number;
+  p.def = def;
+  p.min = min;
+  p.max = max;
+  p.doc = std::move(doc);
+  return NumberIn(this, declare_input(std::move(p)));
+}
+
+BoolIn Component::bool_in(std::string name, bool def, std::string doc) {
+  PortSpec p;
+  p.name = std::move(name);
+  p.type = PortType::Bool;
+  p.def = def ? 1.0 : 0.0;
+  p.min = 0;
+  p.max = 1;
+  p.doc = std::move(doc);
+  return BoolIn(this, declare_input(std::move(p)));
+}
+
+int Component::declare_enum_input(std::string name, std::initializer_list<const char*> choices, int def,
+                                  std::string doc) {
+  PortSpec p;
+  p.name = std::move(name);
+  p.type = PortType::Enum;
+  for (const char* c : choices) p.choices.emplace_back(c);
+  p.def = def;
+  p.min = 0;
+  p.max = static_cast<double>(p.choices.size()) - 1;
+  p.doc = std::move(doc);
+  return declare_input(std::move(p));
+}
+
+NumberOut Component::number_out(std::string name, std::string doc) {
+  PortSpec p;
+  p.name = std::move(name);
+  p.doc = std::move(doc);
+  return NumberOut(this, declare_output(std::move(p)));
+}
+
+BoolOut Component::bool_out(std::string name, std::string doc) {
+  PortSpec p;
+  p.name = std::move(name);
+  p.type = PortType::Bool;
+  p.doc = std::move(doc);
+  return BoolOut(this, declare_output(std::move(p)));
+}
+
+int Component::declare_enum_output(std::string name, std::initializer_list<const char*> choices, std::string doc) {
+  PortSpec p;
+  p.name = std::move(name);
+  p.type = PortType::Enum;
+  for (const char* c : choices) p.choices.emplace_back(c);
+  p.min = 0;
+  p.max = static_cast<double>(p.choices.size()) - 1;
+  p.doc = std::move(doc);
+  return declare_output(std::move(p));
+}
+
+void Component::activate(Component& child, Role role) {
+  if (!engine_) throw std::logic_error(name_ + ": activate() before the component was added to an engine");
+  engine_->hold(this, child, role);
+}
+
+void Component::release(Component& child) {
+  if (engine_) engine_->unhold(this, child);
+}
+
+void Component::release_all_children() {
+  while (!children_.empty()) release(*children_.back().child);
+}
+
+bool Component::holds(const Component& child) const {
+  for (const Edge& e : children_)
+    if (e.child == &child) return true;
+  return false;
+}
+
+}  // namespace activa

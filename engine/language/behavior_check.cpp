@@ -1,0 +1,178 @@
+#include "engine/language/behavior_check.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+#include "engine/language/catalogue.hpp"
+#include "engine/language/internal/schema_check.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+namespace activa {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void check_names(const std::vector<BehaviorDef>& defs, const Catalogue& base, Diagnostics& d) {
+  std::map<std::string, const BehaviorDef*> seen;
+  for (const auto& b : defs) {
+    if (b.component.empty()) continue;
+    if (base.find(b.component))
+      d.push_back(error_at(b.component_mark, "component '" + b.component + "' is already a C++ component"));
+    if (auto it = seen.find(b.component); it != seen.end())
+      d.push_back(error_at(b.component_mark, "component '" + b.component + "' is also defined in " + it->second->file));
+    else
+      seen[b.component] = &b;
+  }
+}
+
+// A activates B activates A, across files: the tree would never end.
+void check_cycles(const std::vector<BehaviorDef>& defs, Diagnostics& d) {
+  std::map<std::string, const BehaviorDef*> by_name;
+  for (const auto& b : defs) by_name.emplace(b.component, &b);
+  std::map<std::string, int> colour;  // 0 new, 1 on the path, 2 done
+  std::vector<std::string> path;
+  std::set<std::string> reported;
+  std::function<void(const BehaviorDef&)> visit = [&](const BehaviorDef& b) {
+    colour[b.component] = 1;
+    path.push_back(b.component);
+    for (const auto& s : b.states)
+      for (const auto& a : s.activate) {
+        auto it = by_name.find(a.component);
+        if (it == by_name.end() || a.component == b.component) continue;
+        if (colour[a.component] == 1) {
+          std::string cycle;
+          bool on = false;
+          for (const auto& n : path) {
+            on = on || n == a.component;
+            if (on) cycle += n + " -> ";
+          }
+          cycle += a.component;
+          if (reported.insert(b.file + a.component).second)
+            d.push_back(error_at(a.mark, "activation cycle: " + cycle));
+        } else if (colour[a.component] == 0) {
+          visit(*it->second);
+        }
+      }
+    path.pop_back();
+    colour[b.component] = 2;
+  };
+  for (const auto& b : defs)
+    if (colour[b.component] == 0) visit(b);
+}
+
+void check_reachable(const BehaviorDef& b, Diagnostics& d) {
+  const int init = b.state_index(b.initial);
+  if (init < 0) return;
+  std::set<int> seen{init};
+  std::vector<int> todo{init};
+  for (const auto& t : b.any)
+    if (const int i = b.state_index(t.to); i >= 0 && seen.insert(i).second) todo.push_back(i);
+  while (!todo.empty()) {
+    const int s = todo.back();
+    todo.pop_back();
+    for (const auto& t : b.states[static_cast<std::size_t>(s)].transitions)
+      if (const int i = b.state_index(t.to); i >= 0 && seen.insert(i).second) todo.push_back(i);
+  }
+  for (std::size_t i = 0; i < b.states.size(); ++i)
+    if (!seen.count(static_cast<int>(i)))
+      d.push_back(warning_at(b.states[i].mark, "state '" + b.states[i].name + "' is unreachable from '" + b.initial + "'"));
+}
+
+}  // namespace
+
+ParsedFile parse_file(const SourceFile& f, bool schema) {
+  ParsedFile out;
+  out.path = f.path;
+  out.hash = std::hash<std::string>{}(f.text);
+  Diagnostics& d = out.diagnostics;
+  YAML::Node root;
+  try {
+    root = YAML::Load(f.text);
+  } catch (const YAML::Exception& e) {
+    d.push_back(error_at({f.path, e.mark.line + 1, e.mark.column + 1}, e.msg));
+    out.def.file = f.path;
+    return out;
+  }
+  if (schema) validate_behavior_schema(root, f.text, f.path, d);
+  const std::size_t schema_count = d.size();
+  // The parser reports some structural problems the schema found, in its own words: keep the
+  // schema's, but always the duplicate keys, which a schema cannot see.
+  Diagnostics parse_diags;
+  out.def = parse_behavior(root, f.text, f.path, parse_diags);
+  for (auto& pd : parse_diags) {
+    const bool dup = pd.message.find("duplicate key") == std::string::npos &&
+                     std::any_of(d.begin(), d.begin() + static_cast<long>(schema_count),
+                                 [&](const Diagnostic& x) { return x.where.line == pd.where.line; });
+    if (!dup) d.push_back(std::move(pd));
+  }
+  return out;
+}
+
+CheckedSet check_parsed(const std::vector<const ParsedFile*>& files, const Catalogue& base) {
+  CheckedSet out;
+  Diagnostics& d = out.diagnostics;
+  for (const ParsedFile* f : files) {
+    out.defs.push_back(f->def);
+    d.insert(d.end(), f->diagnostics.begin(), f->diagnostics.end());
+  }
+  check_names(out.defs, base, d);
+  check_cycles(out.defs, d);
+  Catalogue cat = base;
+  for (const auto& b : out.defs)
+    if (!b.component.empty()) cat.add_behavior(b);
+  bool compiled = true;
+  for (const auto& b : out.defs) {
+    check_reachable(b, d);
+    auto p = b.component.empty() ? nullptr : compile_behavior(b, cat, d);
+    compiled = compiled && p;
+    out.programs.push_back(std::move(p));
+  }
+  sort_diagnostics(d);
+  if (!compiled || has_errors(d)) out.programs.assign(out.programs.size(), nullptr);
+  return out;
+}
+
+CheckedSet check_behaviors(const std::vector<SourceFile>& files, const Catalogue& base, bool schema) {
+  std::vector<ParsedFile> parsed;
+  for (const auto& f : files) parsed.push_back(parse_file(f, schema));
+  std::vector<const ParsedFile*> ptrs;
+  for (const auto& p : parsed) ptrs.push_back(&p);
+  return check_parsed(ptrs, base);
+}
+
+std::vector<SourceFile> read_behavior_files(const std::vector<std::string>& paths, Diagnostics& diags) {
+  std::vector<std::string> files;
+  for (const auto& p : paths) {
+    std::error_code ec;
+    if (fs::is_directory(p, ec)) {
+      std::vector<std::string> in_dir;
+      for (const auto& e : fs::directory_iterator(p, ec))
+        if (e.is_regular_file() && e.path().extension() == ".yaml" && e.path().filename().string()[0] != '.')
+          in_dir.push_back(e.path().string());
+      std::sort(in_dir.begin(), in_dir.end());
+      files.insert(files.end(), in_dir.begin(), in_dir.end());
+    } else {
+      files.push_back(p);
+    }
+  }
+  std::vector<SourceFile> out;
+  for (const auto& f : files) {
+    std::ifstream in(f, std::ios::binary);
+    if (!in) {
+      diags.push_back(error_at({f, 0, 0}, "cannot read the file"));
+      continue;
+    }
+    std::ostringstream s;
+    s << in.rdbuf();
+    out.push_back({f, s.str()});
+  }
+  return out;
+}
+
+}  // namespace activa

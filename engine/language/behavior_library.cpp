@@ -1,0 +1,128 @@
+#include "engine/language/behavior_library.hpp"
+
+#include <filesystem>
+#include <functional>
+
+#include "engine/core/engine.hpp"
+#include "engine/language/internal/file_watcher.hpp"
+#include "engine/language/fsm_component.hpp"
+
+namespace activa {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::vector<std::string> folders_of(const std::vector<std::string>& paths) {
+  std::vector<std::string> dirs;
+  for (const auto& p : paths) {
+    std::error_code ec;
+    dirs.push_back(fs::is_directory(p, ec) ? p : fs::path(p).parent_path().string());
+  }
+  return dirs;
+}
+}  // namespace
+
+BehaviorLibrary::BehaviorLibrary(Engine& engine, std::vector<std::string> paths)
+    : engine_(engine),
+      paths_(std::move(paths)),
+      base_(Catalogue::of_engine(engine)),
+      files_(std::make_unique<FileWatcher>(folders_of(paths_))) {}
+
+BehaviorLibrary::~BehaviorLibrary() {
+  stop_ = true;
+  if (watcher_.joinable()) watcher_.join();
+}
+
+FsmComponent* BehaviorLibrary::find(const std::string& component) const {
+  auto it = components_.find(component);
+  return it == components_.end() ? nullptr : it->second;
+}
+
+Diagnostics BehaviorLibrary::stage(bool initial) {
+  std::lock_guard<std::mutex> one_at_a_time(reload_mutex_);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    retired_.clear();  // programs swapped out earlier: their Lua states close here, off the loop
+  }
+  Diagnostics diags;
+  const std::vector<SourceFile> files = read_behavior_files(paths_, diags);
+  std::map<std::string, std::size_t> content;
+  for (const auto& f : files) content[f.path] = std::hash<std::string>{}(f.text);
+  if (!initial && content == content_) return diags;  // saved without a change
+  std::vector<const ParsedFile*> parsed;
+  for (const auto& f : files) {
+    auto it = parsed_.find(f.path);
+    if (it == parsed_.end() || it->second.hash != content[f.path]) it = parsed_.insert_or_assign(f.path, parse_file(f)).first;
+    parsed.push_back(&it->second);
+  }
+  for (auto it = parsed_.begin(); it != parsed_.end();) it = content.count(it->first) ? std::next(it) : parsed_.erase(it);
+  CheckedSet set = check_parsed(parsed, base_);
+  diags.insert(diags.end(), set.diagnostics.begin(), set.diagnostics.end());
+  sort_diagnostics(diags);
+  if (has_errors(diags)) return diags;  // the running version stays
+
+  auto staged = std::make_unique<Staged>();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto& p : set.programs)
+      if (!components_.count(p->component)) staged->added.push_back(std::make_unique<FsmComponent>(p));
+  }
+  staged->programs = std::move(set.programs);
+  staged->content = content;
+  content_ = std::move(content);
+  std::lock_guard<std::mutex> lock(mutex_);
+  staged_ = std::move(staged);
+  return diags;
+}
+
+bool BehaviorLibrary::apply(Staged& s) {
+  for (auto& c : s.added) {
+    FsmComponent* raw = c.get();
+    engine_.add(std::move(c));
+    components_[raw->name()] = raw;
+  }
+  for (auto& p : s.programs) components_.at(p->component)->adopt_ports(*p);
+  Diagnostics link_diags;
+  for (auto& p : s.programs)
+    if (!p->link(engine_, link_diags)) return false;  // cannot happen for a checked set
+  for (auto& p : s.programs) {
+    FsmComponent* c = components_.at(p->component);
+    if (c->program_ptr() != p) retired_.push_back(c->swap(p));
+  }
+  generation_++;
+  return true;
+}
+
+bool BehaviorLibrary::apply_pending() {
+  std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
+  if (!lock.owns_lock() || !staged_) return false;  // never wait on the control loop
+  std::unique_ptr<Staged> s = std::move(staged_);
+  return apply(*s);
+}
+
+Diagnostics BehaviorLibrary::load() {
+  Diagnostics d = stage(true);
+  if (!has_errors(d)) apply_pending();
+  return d;
+}
+
+Diagnostics BehaviorLibrary::reload() { return stage(false); }
+
+bool BehaviorLibrary::wait_and_reload(int timeout_ms, Diagnostics* diags, int debounce_ms) {
+  if (files_->wait(timeout_ms, debounce_ms).empty()) return false;
+  Diagnostics d = reload();
+  if (diags) *diags = std::move(d);
+  return true;
+}
+
+void BehaviorLibrary::watch(std::function<void(const Diagnostics&, bool)> report) {
+  watcher_ = std::thread([this, report = std::move(report)] {
+    while (!stop_) {
+      if (files_->wait(200, 100).empty()) continue;
+      const Diagnostics d = reload();
+      if (report) report(d, !has_errors(d));
+    }
+  });
+}
+
+}  // namespace activa

@@ -1,0 +1,77 @@
+// The behaviour files of a robot, loaded into an engine and kept up to date while it runs.
+// A reload reads the folders, checks the whole set (the same checks as `activa check`) and
+// compiles it off the control loop; apply_pending() swaps it in at a cycle boundary. An
+// invalid edit is reported and never replaces the running version.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "engine/language/behavior_check.hpp"
+#include "engine/language/catalogue.hpp"
+#include "engine/files/diagnostic.hpp"
+
+namespace activa {
+
+class Engine;
+class FsmComponent;
+class FileWatcher;
+
+class BehaviorLibrary {
+ public:
+  // `paths`: folders (every *.yaml inside) or single files.
+  BehaviorLibrary(Engine& engine, std::vector<std::string> paths);
+  ~BehaviorLibrary();
+
+  // Reads, checks and adds every file's component to the engine. On errors nothing is added.
+  Diagnostics load();
+
+  // Reads the files again. If they changed and the set checks, stages it for apply_pending()
+  // and returns the warnings; otherwise returns the diagnostics and keeps what runs. Any thread.
+  Diagnostics reload();
+
+  // On the control loop, between cycles: swaps in a staged set. True if one was applied.
+  bool apply_pending();
+
+  // Waits (inotify) up to timeout_ms for saved files, then reloads. True if files changed.
+  bool wait_and_reload(int timeout_ms, Diagnostics* diags = nullptr, int debounce_ms = 100);
+
+  // Runs wait_and_reload in a thread until destruction; `report` gets each reload's result.
+  void watch(std::function<void(const Diagnostics&, bool applied_later)> report);
+
+  std::uint64_t generation() const { return generation_.load(); }
+  const std::vector<std::string>& paths() const { return paths_; }
+  FsmComponent* find(const std::string& component) const;
+
+ private:
+  struct Staged {
+    std::vector<std::unique_ptr<FsmComponent>> added;  // components new to the engine
+    std::vector<std::shared_ptr<FsmProgram>> programs;  // for every file
+    std::map<std::string, std::size_t> content;         // path -> hash of what was checked
+  };
+  Diagnostics stage(bool initial);
+  bool apply(Staged& s);
+
+  Engine& engine_;
+  std::vector<std::string> paths_;
+  Catalogue base_;  // the engine's C++ components, read once on the loop thread
+  std::map<std::string, std::size_t> content_;  // what runs (or is staged)
+  std::map<std::string, ParsedFile> parsed_;     // by path: reused while the text is the same
+  std::mutex mutex_;
+  std::unique_ptr<Staged> staged_;
+  std::vector<std::shared_ptr<FsmProgram>> retired_;  // closed off the loop, by the next reload
+  std::map<std::string, FsmComponent*> components_;
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<bool> stop_{false};
+  std::unique_ptr<FileWatcher> files_;  // watching from construction, so no save is missed
+  std::thread watcher_;
+  std::mutex reload_mutex_;  // one reload at a time
+};
+
+}  // namespace activa

@@ -1,0 +1,313 @@
+#include "engine/language/fsm_component.hpp"
+
+#include <lua.hpp>
+
+#include <cstdio>
+
+#include "engine/language/behavior_events.hpp"
+#include "engine/core/engine.hpp"
+
+namespace activa {
+
+FsmComponent::FsmComponent(std::shared_ptr<FsmProgram> program)
+    : Component(program->component, program->rate_hz), program_(std::move(program)) {
+  declare_ports(*program_, nullptr);
+}
+
+void FsmComponent::adopt_ports(const FsmProgram& program) {
+  std::vector<double> params;
+  for (std::size_t i = 0; i < inputs().size(); ++i) params.push_back(input(static_cast<int>(i)));
+  declare_ports(program, &params);
+}
+
+
+void FsmComponent::declare_ports(const FsmProgram& program, const std::vector<double>* keep) {
+  // Across a reload a param keeps a value someone set (a parent's modulation); one still at its
+  // old default takes the new default, so editing a default takes effect.
+  std::vector<std::pair<std::string, double>> old;
+  if (keep)
+    for (std::size_t i = 0; i < inputs().size(); ++i)
+      if ((*keep)[i] != inputs()[i].coerce(inputs()[i].def)) old.emplace_back(inputs()[i].name, (*keep)[i]);
+  clear_ports();
+  for (const auto& p : program.params) declare_input(p);
+  for (const auto& o : program.outputs) declare_output(o);
+  for (const auto& [name, v] : old)
+    if (const int i = input_index(name); i >= 0) set_input(i, v);
+  ports_of_ = &program;
+  state_out_ = output_index("state");
+  state_time_out_ = output_index("state_time");
+}
+
+const std::string& FsmComponent::state_name() const {
+  static const std::string none;
+  return state_ >= 0 ? program_->states[static_cast<std::size_t>(state_)].name : none;
+}
+
+void FsmComponent::report(const FsmProgram::Expr& e, const std::string& what, const Context& ctx) {
+  if (e.reported) return;
+  e.reported = true;
+  std::string msg;
+  const int line = LuaSandbox::split_message(what, msg);
+  SourceMark at = e.mark;
+  if (line > 0 && line != at.line) {
+    at.line = line;
+    at.col = 1;
+  }
+  const Diagnostic d = error_at(at, msg + " in `" + e.text + "` (counts as false; reported once)");
+  const auto* events = ctx.find<BehaviorEvents>();
+  if (events && events->on_diagnostic)
+    events->on_diagnostic(d);
+  else
+    std::fprintf(stderr, "%s\n", d.str().c_str());
+}
+
+void FsmComponent::bind_state(const Context& ctx) {
+  const FsmProgram& p = *program_;
+  if (!p.reads_state && !p.reads_state_time) return;
+  lua_State* L = p.lua->state();
+  lua_rawgeti(L, LUA_REGISTRYINDEX, p.lua->env_ref());
+  if (p.reads_state) {
+    lua_rawgeti(L, LUA_REGISTRYINDEX, p.state_key_ref);
+    lua_rawgeti(L, LUA_REGISTRYINDEX, p.state_name_refs[static_cast<std::size_t>(state_)]);
+    lua_rawset(L, -3);
+  }
+  if (p.reads_state_time) {
+    lua_rawgeti(L, LUA_REGISTRYINDEX, p.state_time_key_ref);
+    lua_pushnumber(L, nanos_to_seconds(ctx.now() - entered_at_));
+    lua_rawset(L, -3);
+  }
+  lua_pop(L, 1);
+}
+
+namespace {
+void push_port(lua_State* L, const PortSpec& spec, double v) {
+  switch (spec.type) {
+    case PortType::Number:
+      lua_pushnumber(L, v);
+      break;
+    case PortType::Bool:
+      lua_pushboolean(L, v != 0.0);
+      break;
+    case PortType::Enum: {
+      const auto i = static_cast<std::size_t>(v);
+      if (i < spec.choices.size())
+        lua_pushlstring(L, spec.choices[i].data(), spec.choices[i].size());
+      else
+        lua_pushnil(L);
+      break;
+    }
+  }
+}
+}  // namespace
+
+// The frozen snapshot: only the outputs this file reads, its params, its state. Nothing else
+// runs during this component's step, so the values cannot change under its expressions.
+void FsmComponent::bind(const Context& ctx) {
+  const FsmProgram& p = *program_;
+  lua_State* L = p.lua->state();
+  for (const auto& b : p.bindings) {
+    lua_rawgeti(L, LUA_REGISTRYINDEX, b.table_ref);
+    lua_rawgeti(L, LUA_REGISTRYINDEX, b.key_ref);
+    push_port(L, b.target->outputs()[static_cast<std::size_t>(b.index)], b.target->output(b.index));
+    lua_rawset(L, -3);
+    lua_pop(L, 1);
+  }
+  if (!p.param_key_refs.empty()) {
+    lua_rawgeti(L, LUA_REGISTRYINDEX, p.params_ref);
+    for (std::size_t i = 0; i < p.param_key_refs.size(); ++i) {
+      if (!p.reads_param[i]) continue;
+      lua_rawgeti(L, LUA_REGISTRYINDEX, p.param_key_refs[i]);
+      push_port(L, inputs()[i], input(static_cast<int>(i)));
+      lua_rawset(L, -3);
+    }
+    lua_pop(L, 1);
+  }
+  bind_state(ctx);
+}
+
+bool FsmComponent::guard(const FsmProgram::Expr& e, const Context& ctx) {
+  if (e.ref < 0) return false;
+  lua_State* L = program_->lua->state();
+  if (!program_->lua->call(e.ref, error_)) {
+    report(e, error_, ctx);
+    return false;
+  }
+  const bool v = lua_toboolean(L, -1) != 0;
+  lua_pop(L, 1);
+  return v;
+}
+
+bool FsmComponent::fires(const FsmProgram::Transition& t, Nanos& since, const Context& ctx) {
+  const bool v = guard(t.guard, ctx);
+  if (t.hold <= 0) return v;
+  if (!v) {
+    since = -1;
+    return false;
+  }
+  if (since < 0) since = ctx.now();
+  return ctx.now() - since >= seconds_to_nanos(t.hold);
+}
+
+void FsmComponent::transfer(const FsmProgram::State* from, const FsmProgram::State& to, bool entering) {
+  Engine& e = *engine();
+  if (from)
+    for (const auto& a : from->activations) {
+      if (!a.target) continue;
+      bool kept = false;
+      for (const auto& b : to.activations) kept = kept || b.target == a.target;
+      if (!kept) {
+        if (a.rate_hz > 0) e.set_rate(*a.target, 0);
+        release(*a.target);
+      }
+    }
+  for (const auto& a : to.activations) {
+    if (!a.target) continue;
+    if (entering && a.restart && holds(*a.target)) release(*a.target);
+    activate(*a.target, a.role);
+    if (a.rate_hz > 0) e.set_rate(*a.target, a.rate_hz);
+  }
+}
+
+void FsmComponent::enter(int s, const Context& ctx) {
+  const FsmProgram::State* from = state_ >= 0 ? &program_->states[static_cast<std::size_t>(state_)] : nullptr;
+  enter_from(from, state_name(), s, ctx);
+}
+
+void FsmComponent::enter_from(const FsmProgram::State* from, const std::string& from_name, int s, const Context& ctx) {
+  const FsmProgram& p = *program_;
+  state_ = s;
+  entered_at_ = ctx.now();
+  hold_state_.assign(p.states[static_cast<std::size_t>(s)].transitions.size(), -1);
+  for (auto& h : hold_any_) h = -1;
+  transfer(from, p.states[static_cast<std::size_t>(s)], true);
+  if (const auto* events = ctx.find<BehaviorEvents>(); events && events->on_transition)
+    events->on_transition(*this, from_name, state_name());
+  set_output(state_out_, state_);
+  set_output(state_time_out_, 0);
+}
+
+void FsmComponent::on_start(const Context& ctx) {
+  state_ = -1;
+  hold_any_.assign(program_->any.size(), -1);
+  enter(program_->initial, ctx);
+}
+
+void FsmComponent::on_stop(const Context&) {
+  // The engine releases the children next; rates this state overrode go back to their own.
+  if (state_ < 0) return;
+  for (const auto& a : program_->states[static_cast<std::size_t>(state_)].activations)
+    if (a.target && a.rate_hz > 0) engine()->set_rate(*a.target, 0);
+  state_ = -1;
+}
+
+void FsmComponent::apply_modulations(const Context& ctx) {
+  const FsmProgram& p = *program_;
+  lua_State* L = p.lua->state();
+  for (const auto& a : p.states[static_cast<std::size_t>(state_)].activations) {
+    if (!a.target) continue;
+    for (const auto& m : a.modulations) {
+      if (m.constant) {
+        a.target->set_input(m.input_index, m.value);
+        continue;
+      }
+      if (m.expr.ref < 0 || !p.lua->call(m.expr.ref, error_)) {
+        if (m.expr.ref >= 0) report(m.expr, error_, ctx);
+        continue;  // the input keeps its previous value
+      }
+      double v = 0;
+      bool ok = true;
+      if (m.spec.type == PortType::Bool) {
+        v = lua_toboolean(L, -1) ? 1 : 0;
+      } else if (lua_type(L, -1) == LUA_TNUMBER) {
+        v = lua_tonumber(L, -1);
+      } else if (lua_type(L, -1) == LUA_TBOOLEAN && m.spec.type == PortType::Number) {
+        v = lua_toboolean(L, -1) ? 1 : 0;
+      } else if (lua_type(L, -1) == LUA_TSTRING && m.spec.type == PortType::Enum) {
+        v = m.spec.choice_index(lua_tostring(L, -1));
+        ok = v >= 0;
+      } else {
+        ok = false;
+      }
+      lua_pop(L, 1);
+      if (ok)
+        a.target->set_input(m.input_index, v);
+      else
+        report(m.expr, "gives a value that " + a.component + "." + m.input + " (" + std::string(m.spec.type_name()) +
+                           ") cannot take",
+               ctx);
+    }
+  }
+}
+
+void FsmComponent::step(const Context& ctx) {
+  const FsmProgram& p = *program_;
+  bind(ctx);
+  // Any-state transitions first, so a safety transition (Fallen) cannot be shadowed.
+  bool fired = false;
+  for (std::size_t i = 0; i < p.any.size() && !fired; ++i) {
+    const auto& t = p.any[i];
+    if (t.to == state_ || t.to < 0) {
+      hold_any_[i] = -1;
+      continue;  // already there: an any-transition does not re-enter its own target
+    }
+    if (fires(t, hold_any_[i], ctx)) {
+      enter(t.to, ctx);
+      fired = true;
+    }
+  }
+  const auto& trans = p.states[static_cast<std::size_t>(state_)].transitions;
+  for (std::size_t i = 0; i < trans.size() && !fired; ++i)
+    if (trans[i].to >= 0 && fires(trans[i], hold_state_[i], ctx)) {
+      enter(trans[i].to, ctx);
+      fired = true;
+    }
+  if (fired) bind_state(ctx);  // at most one transition per step: no A->B->A spin in a cycle
+  apply_modulations(ctx);
+  lua_State* L = p.lua->state();
+  for (std::size_t i = 0; i < p.output_exprs.size(); ++i) {
+    const auto& e = p.output_exprs[i];
+    if (e.ref < 0 || !p.lua->call(e.ref, error_)) {
+      if (e.ref >= 0) report(e, error_, ctx);
+      continue;
+    }
+    const PortSpec& spec = outputs()[i];
+    double v = 0;
+    if (lua_type(L, -1) == LUA_TBOOLEAN)
+      v = lua_toboolean(L, -1) ? 1 : 0;
+    else if (lua_type(L, -1) == LUA_TSTRING && spec.type == PortType::Enum)
+      v = spec.choice_index(lua_tostring(L, -1));
+    else
+      v = lua_tonumber(L, -1);
+    lua_pop(L, 1);
+    set_output(static_cast<int>(i), spec.coerce(v));
+  }
+  set_output(state_out_, state_);
+  set_output(state_time_out_, nanos_to_seconds(ctx.now() - entered_at_));
+}
+
+std::shared_ptr<FsmProgram> FsmComponent::swap(std::shared_ptr<FsmProgram> program) {
+  std::shared_ptr<FsmProgram> old = std::move(program_);
+  program_ = std::move(program);
+  if (ports_of_ != program_.get()) adopt_ports(*program_);  // the caller did not: do it now
+  set_default_rate(program_->rate_hz);
+  if (!active()) {
+    state_ = -1;
+    return old;
+  }
+  const FsmProgram::State* from = state_ >= 0 ? &old->states[static_cast<std::size_t>(state_)] : nullptr;
+  const int kept = from ? program_->state_index(from->name) : -1;
+  hold_any_.assign(program_->any.size(), -1);
+  if (kept >= 0) {
+    state_ = kept;  // same state, same time in state: never exited and re-entered
+    hold_state_.assign(program_->states[static_cast<std::size_t>(kept)].transitions.size(), -1);
+    transfer(from, program_->states[static_cast<std::size_t>(kept)], false);
+  } else {
+    const std::string from_name = from ? from->name : std::string();
+    const Context ctx(*engine(), engine()->services(), engine()->clock().now(), 0);
+    enter_from(from, from_name, program_->initial, ctx);
+  }
+  set_output(state_out_, state_);
+  return old;
+}
+
+}  // namespace activa

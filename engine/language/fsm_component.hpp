@@ -1,0 +1,61 @@
+// A state machine from a behaviour file, run as a component like any C++ one: its params are
+// its modulation inputs, its outputs (plus state and state_time) are read like any outputs.
+// Each step: bind the frozen snapshot the file reads, evaluate the any-state transitions and
+// then the current state's, in order (the first true one fires, at most one per step), then
+// apply the current state's modulations and compute the outputs.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "engine/core/component.hpp"
+#include "engine/language/internal/fsm_program.hpp"
+
+namespace activa {
+
+class FsmComponent : public Component {
+ public:
+  explicit FsmComponent(std::shared_ptr<FsmProgram> program);
+
+  // Swaps in a recompiled program (linked to this engine) at a cycle boundary. The current
+  // state is kept, with its time, if it still exists; components active in both the old and
+  // the new state keep running untouched; only the difference is started or stopped.
+  // Two steps, so that every program of a reloaded set can be linked against the new ports of
+  // all the others: first adopt_ports() on each component, then link, then swap().
+  void adopt_ports(const FsmProgram& program);
+  // Returns the old program, so its Lua state can be closed off the control loop.
+  std::shared_ptr<FsmProgram> swap(std::shared_ptr<FsmProgram> program);
+
+  const FsmProgram& program() const { return *program_; }
+  const std::shared_ptr<FsmProgram>& program_ptr() const { return program_; }
+  int state() const { return state_; }
+  const std::string& state_name() const;
+
+  void on_start(const Context& ctx) override;
+  void on_stop(const Context& ctx) override;
+  void step(const Context& ctx) override;
+
+ private:
+  void declare_ports(const FsmProgram& program, const std::vector<double>* keep_params);
+  void bind(const Context& ctx);
+  void bind_state(const Context& ctx);
+  bool guard(const FsmProgram::Expr& e, const Context& ctx);
+  bool fires(const FsmProgram::Transition& t, Nanos& since, const Context& ctx);
+  void enter(int s, const Context& ctx);
+  void enter_from(const FsmProgram::State* from, const std::string& from_name, int s, const Context& ctx);
+  void apply_modulations(const Context& ctx);
+  void report(const FsmProgram::Expr& e, const std::string& what, const Context& ctx);
+  // Releases what `from` activates and `to` does not, then activates `to`'s components.
+  // `entering`: a state transition (not a reload), where $restart entries start afresh.
+  void transfer(const FsmProgram::State* from, const FsmProgram::State& to, bool entering);
+
+  std::shared_ptr<FsmProgram> program_;
+  int state_ = -1;
+  Nanos entered_at_ = 0;
+  std::vector<Nanos> hold_any_, hold_state_;  // since when each held guard has been true, -1 if not
+  int state_out_ = -1, state_time_out_ = -1;
+  const FsmProgram* ports_of_ = nullptr;  // the program whose ports are declared
+  std::string error_;  // reused buffer for Lua error messages
+};
+
+}  // namespace activa

@@ -1,0 +1,364 @@
+#include "engine/language/internal/fsm_program.hpp"
+
+#include <lua.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <set>
+
+#include "engine/core/engine.hpp"
+#include "engine/language/internal/lua_references.hpp"
+
+namespace activa {
+
+namespace {
+
+std::string join(const std::vector<PortSpec>& ports) {
+  std::string s;
+  for (const auto& p : ports) s += (s.empty() ? "" : ", ") + p.name;
+  return s.empty() ? "none" : s;
+}
+
+std::string join_choices(const PortSpec& p) {
+  std::string s;
+  for (const auto& c : p.choices) s += (s.empty() ? "" : ", ") + c;
+  return s;
+}
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+SourceMark at_offset(const SourceMark& m, const std::string& text, std::size_t offset) {
+  SourceMark r = m;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      r.line++;
+      r.col = 1;
+    } else {
+      r.col++;
+    }
+  }
+  return r;
+}
+
+class Compiler {
+ public:
+  Compiler(const BehaviorDef& def, const Catalogue& cat, Diagnostics& d, LuaSandbox::Limits limits)
+      : def_(def), cat_(cat), d_(d) {
+    p_ = std::make_shared<FsmProgram>();
+    p_->lua = std::make_unique<LuaSandbox>(limits);
+  }
+
+  std::shared_ptr<FsmProgram> run() {
+    const std::size_t errors_before = count_errors();
+    FsmProgram& p = *p_;
+    p.file = def_.file;
+    p.component = def_.component;
+    p.rate_hz = def_.rate_hz;
+    for (const auto& pd : def_.params) p.params.push_back(pd.spec);
+    p.reads_param.assign(p.params.size(), false);
+    for (const auto& o : def_.outputs) p.outputs.push_back(o.spec);
+    p.outputs.push_back(state_output_spec(def_));
+    p.outputs.push_back(state_time_output_spec());
+
+    if (!def_.lua.empty()) {
+      const std::string err = p.lua->run_chunk(def_.lua, def_.file, def_.lua_mark.line);
+      if (!err.empty()) lua_error_at(def_.lua_mark, err, "in lua:");
+    }
+    collect_globals();
+    // Helper functions may read state, state_time, params and outputs where no expression
+    // shows it: bind all of those they name.
+    if (!def_.lua.empty()) {
+      p.reads_state = p.reads_state_time = true;
+      p.reads_param.assign(p.params.size(), true);
+      for (const auto& r : lua_references(def_.lua)) {
+        const ComponentInfo* c = r.field.empty() ? nullptr : cat_.find(r.name);
+        if (!c) continue;
+        if (c->output(r.field))
+          bind(r.name, r.field);
+        else
+          d_.push_back(error_at(at_offset(def_.lua_mark, def_.lua, r.offset),
+                                r.name + " has no output '" + r.field + "' (outputs: " + join(c->outputs) + ")"));
+      }
+    }
+
+    std::vector<std::string> all_activated;
+    for (const auto& s : def_.states)
+      for (const auto& a : s.activate) all_activated.push_back(a.component);
+    const std::set<std::string> visible_anywhere = cat_.visible_from(all_activated);
+
+    if (def_.states.empty()) d_.push_back(error_at(def_.component_mark, "a state machine needs at least one state"));
+    p.initial = def_.state_index(def_.initial);
+    if (p.initial < 0 && !def_.initial.empty())
+      d_.push_back(error_at(def_.initial_mark, "initial state '" + def_.initial + "' is not defined"));
+
+    for (const auto& t : def_.any) p.any.push_back(transition(t, visible_anywhere, "any state"));
+    for (const auto& s : def_.states) {
+      FsmProgram::State st;
+      st.name = s.name;
+      std::vector<std::string> activated;
+      std::set<std::string> seen;
+      for (const auto& a : s.activate) activated.push_back(a.component);
+      const std::set<std::string> visible = cat_.visible_from(activated);
+      for (const auto& a : s.activate) {
+        if (a.component == def_.component) {
+          d_.push_back(error_at(a.mark, "state '" + s.name + "' activates its own component"));
+          continue;
+        }
+        st.activations.push_back(activation(a, visible, s.name));
+      }
+      for (const auto& t : s.transitions) st.transitions.push_back(transition(t, visible, "state '" + s.name + "'"));
+      p.states.push_back(std::move(st));
+    }
+    for (const auto& o : def_.outputs)  // an output without value: was reported by the parser
+      p.output_exprs.push_back(o.expr.empty() ? FsmProgram::Expr{} : expression(o.expr, o.expr_mark, visible_anywhere, "outputs"));
+    make_tables();
+    return count_errors() == errors_before ? p_ : nullptr;
+  }
+
+ private:
+  std::size_t count_errors() const {
+    return static_cast<std::size_t>(std::count_if(d_.begin(), d_.end(), [](const Diagnostic& x) { return x.is_error(); }));
+  }
+
+  void lua_error_at(const SourceMark& m, const std::string& lua_message, const std::string& context) {
+    std::string msg;
+    const int line = LuaSandbox::split_message(lua_message, msg);
+    SourceMark at = m;
+    if (line > 0 && line != m.line) {
+      at.line = line;
+      at.col = 1;
+    }
+    d_.push_back(error_at(at, "Lua: " + msg + " (" + context + ")"));
+  }
+
+  // Globals the file's own lua: chunk defined (helper functions, constants).
+  void collect_globals() {
+    lua_State* L = p_->lua->state();
+    lua_rawgeti(L, LUA_REGISTRYINDEX, p_->lua->env_ref());
+    lua_pushnil(L);
+    while (lua_next(L, -2) != 0) {
+      if (lua_type(L, -2) == LUA_TSTRING) globals_.insert(lua_tostring(L, -2));
+      lua_pop(L, 1);
+    }
+    lua_pop(L, 1);
+    for (const char* g : {"params", "state", "state_time"}) globals_.insert(g);
+  }
+
+  FsmProgram::Expr expression(const std::string& text, const SourceMark& m, const std::set<std::string>& visible,
+                              const std::string& where) {
+    FsmProgram::Expr e;
+    e.text = text;
+    e.mark = m;
+    if (text.find_first_not_of(" \t\n") == std::string::npos) {
+      d_.push_back(error_at(m, "empty expression in " + where));
+      return e;
+    }
+    std::string err;
+    e.ref = p_->lua->compile_expression(text, def_.file, m.line, err);
+    if (e.ref < 0) {
+      lua_error_at(m, err, where);
+      return e;
+    }
+    for (const auto& r : lua_references(text)) {
+      const SourceMark at = at_offset(m, text, r.offset);
+      if (r.name == "params") {
+        if (r.field.empty()) {
+          std::fill(p_->reads_param.begin(), p_->reads_param.end(), true);  // the whole table
+          continue;
+        }
+        bool known = false;
+        for (std::size_t i = 0; i < def_.params.size(); ++i)
+          if (def_.params[i].spec.name == r.field) known = p_->reads_param[i] = true;
+        if (!known)
+          d_.push_back(error_at(at, "unknown param '" + r.field + "' (params: " + join(p_->params) + ")"));
+        continue;
+      }
+      p_->reads_state = p_->reads_state || r.name == "state";
+      p_->reads_state_time = p_->reads_state_time || r.name == "state_time";
+      if (globals_.count(r.name)) continue;
+      const ComponentInfo* c = cat_.find(r.name);
+      if (!c) {
+        d_.push_back(error_at(at, std::string(std::isupper(static_cast<unsigned char>(r.name[0])) ? "unknown component '"
+                                                                                                   : "unknown name '") +
+                                      r.name + "' in " + where));
+        continue;
+      }
+      if (!visible.count(r.name)) {
+        d_.push_back(error_at(at, "'" + r.name + "' is not visible from " + where +
+                                      ": activate it, or a component that activates it, there"));
+        continue;
+      }
+      if (r.field.empty()) {
+        d_.push_back(error_at(at, "read an output of '" + r.name + "' as " + r.name + ".<output>"));
+        continue;
+      }
+      if (!c->output(r.field)) {
+        d_.push_back(error_at(at, r.name + " has no output '" + r.field + "' (outputs: " + join(c->outputs) + ")"));
+        continue;
+      }
+      bind(r.name, r.field);
+    }
+    return e;
+  }
+
+  void bind(const std::string& comp, const std::string& out) {
+    for (const auto& b : p_->bindings)
+      if (b.component == comp && b.output == out) return;
+    FsmProgram::Binding b;
+    b.component = comp;
+    b.output = out;
+    p_->bindings.push_back(b);
+  }
+
+  FsmProgram::Transition transition(const TransitionDef& t, const std::set<std::string>& visible, const std::string& where) {
+    FsmProgram::Transition out;
+    out.to = def_.state_index(t.to);
+    out.hold = t.hold;
+    if (out.to < 0 && !t.to.empty())  // an empty target was reported by the parser
+      d_.push_back(error_at(t.to_mark, "transition to undefined state '" + t.to + "'"));
+    if (!t.when.empty() || t.when_mark.line > 0) out.guard = expression(t.when, t.when_mark, visible, "the guard of a transition in " + where);
+    return out;
+  }
+
+  FsmProgram::Activation activation(const ActivationDef& a, const std::set<std::string>& visible, const std::string& state) {
+    FsmProgram::Activation out;
+    out.component = a.component;
+    out.rate_hz = a.rate_hz.value_or(0);
+    out.restart = a.restart;
+    const ComponentInfo* c = cat_.find(a.component);
+    if (!c) {
+      d_.push_back(error_at(a.mark, "unknown component '" + a.component + "'"));
+      return out;
+    }
+    out.role = a.role ? (*a.role == "modulated" ? Role::Modulated : Role::Provider)
+                      : (a.modulations.empty() ? Role::Provider : Role::Modulated);
+    for (const auto& [name, v] : a.modulations) {
+      const SourceMark key_mark = a.modulation_marks.at(name);
+      const PortSpec* in = c->input(name);
+      if (!in) {
+        d_.push_back(error_at(key_mark, a.component + " has no input '" + name + "' (inputs: " + join(c->inputs) + ")"));
+        continue;
+      }
+      FsmProgram::Modulation m;
+      m.input = name;
+      m.spec = *in;
+      const std::string target = a.component + "." + name;
+      switch (v.kind) {
+        case ValueDef::Kind::Number:
+          if (in->type != PortType::Number) {
+            d_.push_back(error_at(v.mark, target + " is " + std::string(in->type_name()) + ", not a number"));
+          } else if (v.number < in->min || v.number > in->max) {
+            d_.push_back(error_at(v.mark, "value " + in->format(v.number) + " is outside " + target + "'s range [" +
+                                              in->format(in->min) + ", " + in->format(in->max) + "]"));
+          }
+          m.value = v.number;
+          break;
+        case ValueDef::Kind::Bool:
+          if (in->type != PortType::Bool)
+            d_.push_back(error_at(v.mark, target + " is " + std::string(in->type_name()) + ", not a bool"));
+          m.value = v.boolean ? 1 : 0;
+          break;
+        case ValueDef::Kind::String: {
+          const int choice = in->type == PortType::Enum ? in->choice_index(v.text) : -1;
+          if (choice >= 0) {
+            m.value = choice;
+          } else if (in->type == PortType::Enum && is_identifier(v.text) && !globals_.count(v.text) && !cat_.find(v.text)) {
+            d_.push_back(error_at(v.mark, "'" + v.text + "' is not one of " + target + "'s values (" + join_choices(*in) + ")"));
+          } else {
+            m.constant = false;
+            m.expr = expression(v.text, v.mark, visible, "state '" + state + "'");
+          }
+          break;
+        }
+      }
+      out.modulations.push_back(std::move(m));
+    }
+    return out;
+  }
+
+  // One Lua table per component read, and the params table, in the sandbox environment;
+  // field names pre-made as Lua strings so binding a value costs no hashing of C strings.
+  void make_tables() {
+    lua_State* L = p_->lua->state();
+    lua_rawgeti(L, LUA_REGISTRYINDEX, p_->lua->env_ref());
+    const int env = lua_gettop(L);
+    auto key_ref = [&](const std::string& k) {
+      lua_pushlstring(L, k.data(), k.size());
+      return luaL_ref(L, LUA_REGISTRYINDEX);
+    };
+    for (auto& b : p_->bindings) {
+      lua_getfield(L, env, b.component.c_str());
+      if (lua_isnil(L, -1)) {
+        lua_pop(L, 1);
+        lua_newtable(L);
+        lua_pushvalue(L, -1);
+        lua_setfield(L, env, b.component.c_str());
+      }
+      b.table_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+      b.key_ref = key_ref(b.output);
+    }
+    lua_newtable(L);
+    lua_pushvalue(L, -1);
+    lua_setfield(L, env, "params");
+    p_->params_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+    for (const auto& prm : p_->params) p_->param_key_refs.push_back(key_ref(prm.name));
+    p_->state_key_ref = key_ref("state");
+    p_->state_time_key_ref = key_ref("state_time");
+    for (const auto& st : p_->states) p_->state_name_refs.push_back(key_ref(st.name));
+    lua_pop(L, 1);
+  }
+
+  const BehaviorDef& def_;
+  const Catalogue& cat_;
+  Diagnostics& d_;
+  std::shared_ptr<FsmProgram> p_;
+  std::set<std::string> globals_;
+};
+
+}  // namespace
+
+int FsmProgram::state_index(const std::string& name) const {
+  for (std::size_t i = 0; i < states.size(); ++i)
+    if (states[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+bool FsmProgram::link(Engine& engine, Diagnostics& diags) {
+  bool ok = true;
+  const SourceMark m{file, 0, 0};
+  for (auto& s : states)
+    for (auto& a : s.activations) {
+      a.target = engine.find(a.component);
+      if (!a.target) {
+        diags.push_back(error_at(m, "component '" + a.component + "' is not in the engine"));
+        ok = false;
+        continue;
+      }
+      for (auto& mod : a.modulations) {
+        mod.input_index = a.target->input_index(mod.input);
+        if (mod.input_index < 0) {
+          diags.push_back(error_at(m, a.component + " has no input '" + mod.input + "'"));
+          ok = false;
+        }
+      }
+    }
+  for (auto& b : bindings) {
+    b.target = engine.find(b.component);
+    b.index = b.target ? b.target->output_index(b.output) : -1;
+    if (b.index < 0) {
+      diags.push_back(error_at(m, b.component + "." + b.output + " is not in the engine"));
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+std::shared_ptr<FsmProgram> compile_behavior(const BehaviorDef& def, const Catalogue& catalogue, Diagnostics& diags,
+                                             LuaSandbox::Limits limits) {
+  return Compiler(def, catalogue, diags, limits).run();
+}
+
+}  // namespace activa

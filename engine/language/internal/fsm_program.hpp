@@ -1,0 +1,94 @@
+// A behaviour file compiled: states, activations and transitions with every Lua expression
+// compiled once into its own sandbox, names resolved against a catalogue. Compiling touches
+// nothing shared, so it runs off the control loop; link() then binds it to an engine's
+// components by name, at the cycle boundary where it is swapped in.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/language/behavior_def.hpp"
+#include "engine/language/catalogue.hpp"
+#include "engine/core/component.hpp"
+#include "engine/files/diagnostic.hpp"
+#include "engine/language/internal/lua_sandbox.hpp"
+
+namespace activa {
+
+class Engine;
+
+struct FsmProgram {
+  struct Expr {
+    int ref = -1;
+    std::string text;
+    SourceMark mark;
+    mutable bool reported = false;  // run-time failures are reported once per expression
+  };
+  struct Modulation {
+    std::string input;
+    int input_index = -1;  // resolved by link()
+    PortSpec spec;          // the target input, as compiled against
+    bool constant = true;
+    double value = 0;
+    Expr expr;
+  };
+  struct Activation {
+    std::string component;
+    Component* target = nullptr;  // resolved by link()
+    Role role = Role::Provider;
+    double rate_hz = 0;  // 0: the component's own rate
+    bool restart = false;
+    std::vector<Modulation> modulations;
+  };
+  struct Transition {
+    int to = -1;
+    Expr guard;
+    double hold = 0;
+  };
+  struct State {
+    std::string name;
+    std::vector<Activation> activations;
+    std::vector<Transition> transitions;
+  };
+  // One output of another component that this file's expressions read.
+  struct Binding {
+    std::string component, output;
+    Component* target = nullptr;
+    int index = -1;
+    int table_ref = -1;  // the Lua table named after the component
+    int key_ref = -1;    // the field name, as a Lua string
+  };
+
+  std::string file;
+  std::string component;
+  double rate_hz = 10;
+  std::vector<PortSpec> params;
+  std::vector<PortSpec> outputs;  // declared ones, then state, state_time
+  std::vector<Expr> output_exprs;  // one per declared output
+  std::vector<State> states;
+  std::vector<Transition> any;
+  int initial = 0;
+  std::vector<Binding> bindings;
+  int params_ref = -1;
+  std::vector<int> param_key_refs;
+  int state_key_ref = -1, state_time_key_ref = -1;
+  std::vector<int> state_name_refs;  // each state's name as a Lua string
+  // What the expressions read, so a step binds only that.
+  bool reads_state = false, reads_state_time = false;
+  std::vector<bool> reads_param;
+  std::unique_ptr<LuaSandbox> lua;
+
+  int state_index(const std::string& name) const;
+  // Resolves components and port indices by name in `engine`; false with diagnostics if one
+  // is missing (the set checker makes that impossible for a checked set).
+  bool link(Engine& engine, Diagnostics& diags);
+};
+
+// Compiles a parsed file. Reports unknown components, inputs and outputs, values of the wrong
+// type or out of range, undefined states, Lua syntax errors, and expressions naming components
+// their state cannot see. Returns null if there were errors.
+std::shared_ptr<FsmProgram> compile_behavior(const BehaviorDef& def, const Catalogue& catalogue, Diagnostics& diags,
+                                             LuaSandbox::Limits limits = {});
+
+}  // namespace activa

@@ -1,0 +1,412 @@
+// Schema validation of a behaviour file. valijson's yaml-cpp adapter does not compile for
+// validation (Debian 1.0), so the YAML tree is converted to nlohmann::json, remembering where
+// each node came from by JSON pointer; valijson's error context then maps back to file:line:col.
+// valijson's own messages are generic ("Value type not permitted by 'type' constraint."), so the
+// message is rebuilt from the schema at the failing path, naming the key.
+#include "engine/language/internal/schema_check.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+// Without this a malformed schema makes valijson print and abort().
+#define VALIJSON_USE_EXCEPTIONS 1
+#include <valijson/adapters/nlohmann_json_adapter.hpp>
+#include <valijson/schema.hpp>
+#include <valijson/schema_parser.hpp>
+#include <valijson/validation_results.hpp>
+#include <valijson/validator.hpp>
+
+namespace activa {
+
+namespace {
+
+using json = nlohmann::json;
+using ordered = nlohmann::ordered_json;  // the schema as written: keys listed in file order
+
+// ---- The schema: next to the sources, so a build works from any working directory. ----
+
+struct LoadedSchema {
+  json doc;      // what valijson validates with
+  ordered text;  // the same, for messages
+  valijson::Schema schema;
+  std::string error;  // non-empty when the schema could not be read or parsed
+
+  LoadedSchema() {
+    const std::filesystem::path path = ACTIVA_SCHEMA_FILE;
+    std::ifstream in(path);
+    if (!in) {
+      error = "cannot read the schema " + path.string();
+      return;
+    }
+    try {
+      text = ordered::parse(in);
+      doc = json::parse(text.dump());
+      valijson::SchemaParser parser(valijson::SchemaParser::kDraft7);
+      valijson::adapters::NlohmannJsonAdapter adapter(doc);
+      parser.populateSchema(adapter, schema);
+    } catch (const std::exception& e) {
+      error = "cannot use the schema " + path.string() + ": " + e.what();
+    }
+  }
+};
+
+const LoadedSchema& loaded_schema() {
+  static const LoadedSchema s;  // thread-safe initialisation, once per process
+  return s;
+}
+
+// ---- YAML -> JSON, with the mark of every value and every mapping key. ----
+
+struct Marks {
+  std::map<std::string, YAML::Mark> value, key;  // by JSON pointer
+};
+
+std::string pointer_token(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
+  return out;
+}
+
+// YAML 1.2 core, restricted to what the parser accepts as a number: decimal only (no 0x, and
+// no inf/nan, which from_chars would take). Hand-written: std::regex costs microseconds a scalar.
+json plain_scalar(const std::string& s) {
+  if (s == "true") return true;
+  if (s == "false") return false;
+  if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos) return s;
+  const char* b = s.data();
+  const char* e = s.data() + s.size();
+  if (*b == '+') ++b;
+  double v = 0;
+  const auto r = std::from_chars(b, e, v);
+  if (r.ec != std::errc() || r.ptr != e) return s;
+  const bool integral = s.find_first_of(".eE") == std::string::npos && std::abs(v) < 9e15;
+  return integral ? json(static_cast<std::int64_t>(v)) : json(v);
+}
+
+// yaml-cpp gives an empty (null) value the mark of the token after it, often on a later line.
+// An empty mapping value is reported at its key; an empty item of a block list at its "-".
+class Converter {
+ public:
+  Converter(const std::string& text, Marks& marks) : marks_(marks) {
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines_.push_back(line);
+  }
+
+  json run(const YAML::Node& n, const std::string& ptr, int depth) {
+    if (n.Mark().line >= 0 && !marks_.value.count(ptr)) marks_.value[ptr] = n.Mark();
+    if (depth > 64) return nullptr;  // yaml-cpp aliases cannot recurse, but stay bounded anyway
+    switch (n.Type()) {
+      case YAML::NodeType::Scalar:
+        return n.Tag() == "?" ? plain_scalar(n.Scalar()) : json(n.Scalar());  // "!": quoted, a string
+      case YAML::NodeType::Sequence: {
+        json a = json::array();
+        const bool block = n.Style() != YAML::EmitterStyle::Flow;
+        int dash = n.Mark().line - 1;
+        for (std::size_t i = 0; i < n.size(); ++i) {
+          const std::string p = ptr + "/" + std::to_string(i);
+          if (block) dash = next_dash(dash + 1, n.Mark());
+          if (block && dash >= 0 && n[i].IsNull()) {
+            YAML::Mark m = n.Mark();
+            m.line = dash;
+            marks_.value[p] = m;
+          }
+          a.push_back(run(n[i], p, depth + 1));
+        }
+        return a;
+      }
+      case YAML::NodeType::Map: {
+        json o = json::object();
+        for (const auto& kv : n) {
+          const std::string key = kv.first.Scalar();
+          if (o.contains(key)) continue;  // a duplicate: yaml-cpp keeps the first, the parser reports it
+          const std::string p = ptr + "/" + pointer_token(key);
+          marks_.key[p] = kv.first.Mark();
+          if (kv.second.IsNull()) marks_.value[p] = kv.first.Mark();
+          o[key] = run(kv.second, p, depth + 1);
+        }
+        return o;
+      }
+      default:
+        return nullptr;
+    }
+  }
+
+ private:
+  // The first line from `from` (0-based) with a list item's "-" in the list's column; -1 if none.
+  int next_dash(int from, const YAML::Mark& list) const {
+    const auto col = static_cast<std::size_t>(list.column);
+    for (auto l = static_cast<std::size_t>(std::max(from, 0)); l < lines_.size(); ++l) {
+      const std::string& s = lines_[l];
+      if (s.size() > col && s[col] == '-' && (s.size() == col + 1 || s[col + 1] == ' ' || s[col + 1] == '\t') &&
+          (s.find_first_not_of(' ') >= col || l == static_cast<std::size_t>(list.line)))
+        return static_cast<int>(l);
+    }
+    return -1;
+  }
+
+  Marks& marks_;
+  std::vector<std::string> lines_;
+};
+
+// ---- Reading the schema and the instance along a valijson error context. ----
+
+// A failing location: its JSON pointer, a readable name ("states.Go.transitions[0].for") and the
+// schema that applies there.
+struct Location {
+  std::string ptr;
+  std::string name;
+  const json* value = nullptr;
+  const ordered* schema = nullptr;
+};
+
+const ordered* resolve(const ordered& root, const ordered* s) {
+  for (int i = 0; s && s->is_object() && s->contains("$ref") && i < 16; ++i) {
+    const std::string ref = (*s)["$ref"].get<std::string>();
+    if (ref.rfind("#", 0) != 0) return nullptr;
+    const ordered::json_pointer p(ref.substr(1));
+    s = root.contains(p) ? &root[p] : nullptr;
+  }
+  return s;
+}
+
+const ordered* child_schema(const ordered& root, const ordered* s, const std::string& key, bool index) {
+  if (!s || !s->is_object()) return nullptr;
+  if (index) return s->contains("items") ? resolve(root, &(*s)["items"]) : nullptr;
+  if (s->contains("properties") && (*s)["properties"].contains(key)) return resolve(root, &(*s)["properties"][key]);
+  if (s->contains("additionalProperties") && (*s)["additionalProperties"].is_object())
+    return resolve(root, &(*s)["additionalProperties"]);
+  return nullptr;
+}
+
+Location locate(const std::vector<std::string>& context, const json& instance, const ordered& schema_doc) {
+  Location l;
+  l.value = &instance;
+  l.schema = resolve(schema_doc, &schema_doc);
+  for (std::size_t i = 1; i < context.size(); ++i) {  // context[0] is "<root>"
+    const std::string& c = context[i];
+    const std::string key = c.size() >= 2 && c.front() == '[' && c.back() == ']' ? c.substr(1, c.size() - 2) : c;
+    if (l.value && l.value->is_array()) {
+      const std::size_t at = static_cast<std::size_t>(std::stoul(key));
+      l.value = at < l.value->size() ? &(*l.value)[at] : nullptr;
+      l.ptr += "/" + key;
+      l.name += "[" + key + "]";
+      l.schema = child_schema(schema_doc, l.schema, key, true);
+    } else {
+      l.value = l.value && l.value->is_object() && l.value->contains(key) ? &(*l.value)[key] : nullptr;
+      l.ptr += "/" + pointer_token(key);
+      l.name += (l.name.empty() ? "" : ".") + key;
+      l.schema = child_schema(schema_doc, l.schema, key, false);
+    }
+  }
+  return l;
+}
+
+// ---- Messages. ----
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string describe_value(const json& v) {
+  switch (v.type()) {
+    case json::value_t::string: {
+      std::string s = v.get<std::string>();
+      if (s.size() > 40) s = s.substr(0, 37) + "...";
+      return "a string ('" + s + "')";
+    }
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+    case json::value_t::number_float:
+      return "a number (" + number_text(v.get<double>()) + ")";
+    case json::value_t::boolean:
+      return v.get<bool>() ? "true" : "false";
+    case json::value_t::null:
+      return "empty";
+    case json::value_t::object:
+      return "a mapping";
+    case json::value_t::array:
+      return "a list";
+    default:
+      return "a value";
+  }
+}
+
+std::string type_name(const std::string& t) {
+  if (t == "object") return "a mapping";
+  if (t == "array") return "a list";
+  if (t == "string") return "a string";
+  if (t == "number") return "a number";
+  if (t == "boolean") return "true/false";
+  if (t == "null") return "empty";
+  return t;
+}
+
+// "a, b or c"
+std::string one_of(const std::vector<std::string>& xs) {
+  std::string s;
+  for (std::size_t i = 0; i < xs.size(); ++i) s += (i == 0 ? "" : i + 1 == xs.size() ? " or " : ", ") + xs[i];
+  return s;
+}
+
+std::string quoted_in(const std::string& text) {
+  const auto b = text.find('\'');
+  const auto e = text.rfind('\'');
+  return b != std::string::npos && e > b ? text.substr(b + 1, e - b - 1) : std::string();
+}
+
+// The first sentence of a schema description, lower-cased, for "missing key 'x' (...)".
+std::string purpose(const ordered* s) {
+  if (!s || !s->contains("description")) return "";
+  std::string d = (*s)["description"].get<std::string>();
+  d = d.substr(0, d.find(". "));
+  if (!d.empty() && d.back() == '.') d.pop_back();
+  if (!d.empty() && d[0] >= 'A' && d[0] <= 'Z' && !(d.size() > 1 && d[1] >= 'A' && d[1] <= 'Z')) d[0] = static_cast<char>(d[0] - 'A' + 'a');
+  return d;
+}
+
+class Reporter {
+ public:
+  Reporter(const std::string& file, const Marks& marks, const ordered& schema_doc, Diagnostics& d)
+      : file_(file), marks_(marks), schema_doc_(schema_doc), d_(d) {}
+
+  // False for valijson's wrappers ("Failed to validate against ...") that only repeat a
+  // nested error in vaguer words.
+  bool report(const valijson::ValidationResults::Error& e, const json& instance) {
+    const std::string& what = e.description;
+    if (what.rfind("Failed to validate", 0) == 0) return false;
+    const Location l = locate(e.context, instance, schema_doc_);
+    const std::string name = l.name.empty() ? "the file" : l.name;
+    const std::string in = l.name.empty() ? "" : " in " + l.name;
+    const ordered* s = l.schema;
+    auto got = [&] { return l.value ? describe_value(*l.value) : std::string("?"); };
+    auto num = [&](const char* k) { return s && s->contains(k) ? number_text((*s)[k].get<double>()) : std::string("?"); };
+
+    if (what.rfind("Object contains a property that could not be validated", 0) == 0) {
+      unknown_keys(l, in, quoted_in(what));
+    } else if (what.rfind("Missing required property", 0) == 0) {
+      const std::string key = quoted_in(what);
+      const std::string why = purpose(child_schema(schema_doc_, s, key, false));
+      add(value_mark(l.ptr), "missing key '" + key + "'" + in + (why.empty() ? "" : " (" + why + ")"));
+    } else if (what.rfind("Value type not permitted", 0) == 0) {
+      std::vector<std::string> types;
+      if (s && s->contains("type")) {
+        const ordered& t = (*s)["type"];
+        if (t.is_string()) types.push_back(type_name(t.get<std::string>()));
+        for (const auto& x : t.is_array() ? t : ordered::array()) types.push_back(type_name(x.get<std::string>()));
+      }
+      add(value_mark(l.ptr), name + " must be " + (types.empty() ? "of another type" : one_of(types)) + ", not " + got());
+    } else if (what.rfind("Failed to match against any enum values", 0) == 0) {
+      std::vector<std::string> xs;
+      for (const auto& x : s && s->contains("enum") ? (*s)["enum"] : ordered::array()) xs.push_back(x.dump());
+      for (auto& x : xs)
+        if (x.size() >= 2 && x.front() == '"') x = x.substr(1, x.size() - 2);
+      add(value_mark(l.ptr), name + " must be " + one_of(xs) + ", not " + got());
+    } else if (what.rfind("Expected number greater than or equal to", 0) == 0) {
+      add(value_mark(l.ptr), name + " must be at least " + num("minimum") + ", not " + got());
+    } else if (what.rfind("Expected number greater than", 0) == 0) {
+      add(value_mark(l.ptr), name + " must be greater than " + num("exclusiveMinimum") + ", not " + got());
+    } else if (what.rfind("Expected number less than or equal to", 0) == 0) {
+      add(value_mark(l.ptr), name + " must be at most " + num("maximum") + ", not " + got());
+    } else if (what.rfind("Expected number less than", 0) == 0) {
+      add(value_mark(l.ptr), name + " must be less than " + num("exclusiveMaximum") + ", not " + got());
+    } else if (what.rfind("Array should contain no fewer than", 0) == 0) {
+      add(value_mark(l.ptr), name + " must list at least " + num("minItems") + " item(s)");
+    } else if (what.rfind("String should be no fewer than", 0) == 0) {
+      add(value_mark(l.ptr), name + " must not be empty");
+    } else if (what.rfind("Object should have no fewer than", 0) == 0) {
+      add(value_mark(l.ptr), name + " needs at least " + num("minProperties") + " entry");
+    } else {
+      add(value_mark(l.ptr), name + ": " + what);
+    }
+    return true;
+  }
+
+  void add(SourceMark m, std::string msg) { d_.push_back(error_at(m, std::move(msg))); }
+  SourceMark at_start() const { return {file_, 1, 1}; }
+
+ private:
+  // valijson names only the first unknown key of an object; report every one, at the key.
+  void unknown_keys(const Location& l, const std::string& in, const std::string& first) {
+    std::vector<std::string> known;
+    if (l.schema && l.schema->contains("properties"))
+      for (const auto& [k, v] : (*l.schema)["properties"].items()) known.push_back(k);
+    const std::string expected = known.empty() ? "" : " (expected " + join(known) + ")";
+    bool any = false;
+    if (l.value && l.value->is_object())
+      for (const auto& [k, v] : l.value->items())
+        if (std::find(known.begin(), known.end(), k) == known.end()) {
+          add(key_mark(l.ptr + "/" + pointer_token(k)), "unknown key '" + k + "'" + in + expected);
+          any = true;
+        }
+    if (!any) add(value_mark(l.ptr), "unknown key '" + first + "'" + in + expected);
+  }
+
+  static std::string join(const std::vector<std::string>& xs) {
+    std::string s;
+    for (const auto& x : xs) s += (s.empty() ? "" : ", ") + x;
+    return s;
+  }
+
+  SourceMark from(const YAML::Mark& m) const { return {file_, m.line + 1, m.column + 1}; }
+  // The root is reported at 1:1 like the parser's own file-level errors (so they merge).
+  SourceMark value_mark(const std::string& ptr) const {
+    if (ptr.empty()) return at_start();
+    auto it = marks_.value.find(ptr);
+    return it == marks_.value.end() ? at_start() : from(it->second);
+  }
+  SourceMark key_mark(const std::string& ptr) const {
+    auto it = marks_.key.find(ptr);
+    return it == marks_.key.end() ? value_mark(ptr) : from(it->second);
+  }
+
+  const std::string& file_;
+  const Marks& marks_;
+  const ordered& schema_doc_;
+  Diagnostics& d_;
+};
+
+}  // namespace
+
+void validate_behavior_schema(const std::string& yaml_text, const std::string& file, Diagnostics& diags) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception&) {
+    return;  // the parser reports syntax errors, with their position
+  }
+  validate_behavior_schema(root, yaml_text, file, diags);
+}
+
+void validate_behavior_schema(const YAML::Node& root, const std::string& yaml_text, const std::string& file,
+                              Diagnostics& diags) {
+  const LoadedSchema& schema = loaded_schema();
+  if (!schema.error.empty()) {
+    // A warning: the parser still checks the structure, and a robot whose binary was copied
+    // without the source tree must still load its behaviours.
+    diags.push_back(warning_at({file, 0, 0}, schema.error + " (schema checks skipped)"));
+    return;
+  }
+  Marks marks;
+  const json instance = Converter(yaml_text, marks).run(root, "", 0);
+  valijson::Validator validator;
+  valijson::ValidationResults results;
+  valijson::adapters::NlohmannJsonAdapter target(instance);
+  if (validator.validate(schema.schema, target, &results)) return;
+  Reporter r(file, marks, schema.text, diags);
+  bool reported = false;
+  for (const auto& e : results) reported = r.report(e, instance) || reported;
+  if (!reported) r.add(r.at_start(), "does not match the behaviour schema");
+}
+
+}  // namespace activa

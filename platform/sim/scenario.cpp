@@ -1,0 +1,162 @@
+#include "platform/sim/scenario.hpp"
+
+#include <cmath>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "platform/config.hpp"
+#include "engine/files/yaml_reader.hpp"
+
+namespace activa::platform {
+namespace {
+
+void check_keys(YamlReader& r, const YAML::Node& map, std::initializer_list<const char*> allowed) {
+  if (!map.IsMap()) return;
+  const std::set<std::string> ok(allowed.begin(), allowed.end());
+  for (const auto& kv : map) {
+    if (!ok.count(kv.first.Scalar())) {
+      std::string list;
+      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+      r.error(kv.first, "unknown key '" + kv.first.Scalar() + "' (expected one of: " + list + ")");
+    }
+  }
+}
+
+std::string resolve(const std::string& file, const std::string& rel) {
+  namespace fs = std::filesystem;
+  const fs::path p(rel);
+  if (p.is_absolute()) return rel;
+  return (fs::path(file).parent_path() / p).lexically_normal().string();
+}
+
+}  // namespace
+
+Loaded<Scenario> parse_scenario(const std::string& text, const std::string& file) {
+  Loaded<Scenario> out;
+  const YAML::Node root = load_yaml_text(text, file, out.errors);
+  if (!out.errors.empty()) return out;
+  YamlReader r(file);
+  Scenario s;
+  s.file = file;
+  if (!root.IsMap()) {
+    r.error(root, "a scenario must be a map (seed, duration, robot, ball, events)");
+    out.errors = r.errors();
+    return out;
+  }
+  check_keys(r, root, {"seed", "duration", "robot", "ball", "events", "robot_config", "field_config", "sim_config"});
+  if (root["seed"]) {
+    try {
+      s.seed = root["seed"].as<std::uint64_t>();
+    } catch (const YAML::Exception&) {
+      r.error(root["seed"], "seed must be a non-negative integer");
+    }
+  }
+  s.duration = r.number(root, "duration", s.duration);
+  if (s.duration <= 0) r.error(root["duration"], "duration must be positive");
+  if (root["robot"]) {
+    const YAML::Node rb = r.map(root, "robot");
+    check_keys(r, rb, {"x", "y", "theta", "head_yaw", "head_pitch"});
+    s.robot_pose = Eigen::Vector3d(r.number(rb, "x", s.robot_pose.x()), r.number(rb, "y", s.robot_pose.y()),
+                                   r.number(rb, "theta", s.robot_pose.z()));
+    s.head_yaw = r.number(rb, "head_yaw", 0.0);
+    s.head_pitch = r.number(rb, "head_pitch", 0.0);
+  }
+  if (root["ball"]) {
+    const YAML::Node b = r.map(root, "ball");
+    check_keys(r, b, {"x", "y", "vx", "vy"});
+    s.ball = Eigen::Vector2d(r.number(b, "x", 0.0), r.number(b, "y", 0.0));
+    s.ball_velocity = Eigen::Vector2d(r.number(b, "vx", 0.0), r.number(b, "vy", 0.0));
+  }
+  const YAML::Node ev = root["events"];
+  if (ev && !ev.IsSequence() && !ev.IsNull()) r.error(ev, "events must be a list");
+  if (ev && ev.IsSequence()) {
+    for (const YAML::Node& e : ev) {
+      if (!e.IsMap()) {
+        r.error(e, "an event must be a map like {t: 1.0, push: {direction: front}}");
+        continue;
+      }
+      check_keys(r, e, {"t", "push", "move_ball", "add_robot"});
+      ScenarioEvent x;
+      x.line = e.Mark().line + 1;
+      x.t = r.number(e, "t");
+      if (x.t < 0) r.error(e["t"], "event time must not be negative");
+      const int kinds = (e["push"] ? 1 : 0) + (e["move_ball"] ? 1 : 0) + (e["add_robot"] ? 1 : 0);
+      if (kinds != 1) {
+        r.error(e, "an event needs exactly one of push, move_ball, add_robot");
+        continue;
+      }
+      if (e["push"]) {
+        const YAML::Node p = r.map(e, "push");
+        check_keys(r, p, {"direction"});
+        x.kind = ScenarioEvent::Kind::Push;
+        const std::string d = r.string(p, "direction");
+        if (d != "front" && d != "back") r.error(p["direction"] ? p["direction"] : p, "direction must be front or back, found '" + d + "'");
+        x.fall_front = d == "front";
+      } else if (e["move_ball"]) {
+        const YAML::Node m = r.map(e, "move_ball");
+        check_keys(r, m, {"x", "y", "vx", "vy"});
+        x.kind = ScenarioEvent::Kind::MoveBall;
+        x.pose = Eigen::Vector3d(r.number(m, "x"), r.number(m, "y"), 0.0);
+        x.velocity = Eigen::Vector2d(r.number(m, "vx", 0.0), r.number(m, "vy", 0.0));
+      } else {
+        const YAML::Node a = r.map(e, "add_robot");
+        check_keys(r, a, {"x", "y", "theta", "team"});
+        x.kind = ScenarioEvent::Kind::AddRobot;
+        x.pose = Eigen::Vector3d(r.number(a, "x"), r.number(a, "y"), r.number(a, "theta", 0.0));
+        const std::string team = r.string(a, "team", "blue");
+        if (team != "red" && team != "blue") r.error(a["team"], "team must be red or blue, found '" + team + "'");
+        x.team = team == "red" ? sim::Team::Red : sim::Team::Blue;
+      }
+      s.events.push_back(x);
+    }
+  }
+  std::stable_sort(s.events.begin(), s.events.end(), [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.t < b.t; });
+  s.robot_config = root["robot_config"] ? resolve(file, r.string(root, "robot_config")) : default_robot_config_path();
+  s.field_config = root["field_config"] ? resolve(file, r.string(root, "field_config")) : default_field_config_path();
+  s.sim_config = root["sim_config"] ? resolve(file, r.string(root, "sim_config")) : default_sim_params_path();
+  out.errors = r.errors();
+  if (out.errors.empty()) out.value = std::move(s);
+  return out;
+}
+
+Loaded<Scenario> load_scenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return Loaded<Scenario>{std::nullopt, {format_error(path, 1, 1, "cannot open scenario file")}};
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scenario(ss.str(), path);
+}
+
+Scenario random_start(std::uint64_t seed, double duration) {
+  Scenario s;
+  s.file = "random start, seed " + std::to_string(seed);
+  s.seed = seed;
+  s.duration = duration;
+  s.robot_config = default_robot_config_path();
+  s.field_config = default_field_config_path();
+  s.sim_config = default_sim_params_path();
+  // Our own generator arithmetic, so every platform draws the same starts for a seed.
+  std::uint64_t x = seed * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull;
+  auto uniform = [&](double lo, double hi) {
+    x ^= x >> 12;
+    x ^= x << 25;
+    x ^= x >> 27;
+    const double u = static_cast<double>((x * 0x2545F4914F6CDD1Dull) >> 11) / 9007199254740992.0;
+    return lo + (hi - lo) * u;
+  };
+  // Inside the lines, a little away from them so the ball is in play.
+  s.robot_pose = Eigen::Vector3d(uniform(-2.8, -0.2), uniform(-1.8, 1.8), uniform(-M_PI, M_PI));
+  s.head_yaw = 0;
+  s.head_pitch = 0.3;
+  for (;;) {  // not under the robot
+    s.ball = Eigen::Vector2d(uniform(-2.7, 2.7), uniform(-1.8, 1.8));
+    if ((s.ball - s.robot_pose.head<2>()).norm() > 0.3) break;
+  }
+  return s;
+}
+
+}  // namespace activa::platform

@@ -1,0 +1,250 @@
+#include "primitives/vision/calibrate.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+#include "platform/replay/frame_file.hpp"
+
+namespace activa::perception {
+namespace {
+
+struct Err {
+  const std::string& file;
+  Diagnostics& diags;
+  bool ok = true;
+  void operator()(const YAML::Mark& m, const std::string& msg) {
+    diags.push_back({file, m.line + 1, m.column + 1, msg});
+    ok = false;
+  }
+};
+
+std::optional<std::vector<int>> ints(const YAML::Node& n, std::size_t count, Err& err, const std::string& what) {
+  if (!n.IsSequence() || (count && n.size() != count)) {
+    err(n.Mark(), what + " must be a list of " + std::to_string(count) + " integers");
+    return std::nullopt;
+  }
+  std::vector<int> out;
+  for (const auto& v : n) {
+    try {
+      if (!v.IsScalar()) throw YAML::Exception(v.Mark(), "");
+      std::size_t used = 0;
+      const int x = std::stoi(v.Scalar(), &used);
+      if (used != v.Scalar().size()) throw YAML::Exception(v.Mark(), "");
+      out.push_back(x);
+    } catch (...) {
+      err(v.Mark(), what + ": '" + (v.IsScalar() ? v.Scalar() : std::string("?")) + "' is not an integer");
+      return std::nullopt;
+    }
+  }
+  return out;
+}
+
+// Inside test for a polygon (even-odd rule at pixel centres).
+bool in_polygon(const std::vector<std::pair<double, double>>& poly, double x, double y) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const auto [xi, yi] = poly[i];
+    const auto [xj, yj] = poly[j];
+    if ((yi > y) != (yj > y) && x < (xj - xi) * (y - yi) / (yj - yi) + xi) in = !in;
+  }
+  return in;
+}
+
+}  // namespace
+
+std::optional<CalibrationReport> calibrate_from_annotations(const std::string& annotation_path,
+                                                            const std::string& frames_dir, Diagnostics& diags) {
+  namespace fs = std::filesystem;
+  std::ifstream in(annotation_path, std::ios::binary);
+  if (!in) {
+    diags.push_back({annotation_path, 0, 0, "cannot open annotation file"});
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  Err err{annotation_path, diags};
+  fs::path dir = frames_dir.empty() ? fs::path(annotation_path).parent_path() : fs::path(frames_dir);
+
+  CalibrationReport rep;
+  rep.calibration.source = annotation_path;
+  // Samples per class, keyed by quantised cell (the table's resolution) to keep the file small.
+  std::array<std::map<int, std::uint32_t>, kColourClassCount> samples;
+  try {
+    const YAML::Node root = YAML::Load(text.str());
+    if (!root.IsMap()) {
+      err(root.Mark(), "annotation file must be a mapping with 'regions'");
+      return std::nullopt;
+    }
+    int width = 0, height = 0;
+    if (const auto& s = root["size"]) {
+      if (auto v = ints(s, 2, err, "size [width, height]")) width = (*v)[0], height = (*v)[1];
+    }
+    // Table options and detector thresholds follow the calibration format, parsed by its parser.
+    if (const auto& f = root["frames"]; f && frames_dir.empty()) {
+      if (!f.IsScalar()) err(f.Mark(), "frames must be a directory name");
+      else dir = fs::path(annotation_path).parent_path() / f.Scalar();
+    }
+    if (const auto& d = root["description"]) {
+      if (!d.IsScalar()) err(d.Mark(), "description must be text");
+      else rep.description = d.Scalar();
+    }
+    if (!parse_calibration_node(root, annotation_path, {"size", "frames", "regions", "description"}, false,
+                                rep.calibration, diags))
+      err.ok = false;
+    const auto& regions = root["regions"];
+    if (!regions || !regions.IsSequence() || regions.size() == 0) {
+      err(regions ? regions.Mark() : root.Mark(), "'regions' must be a non-empty list");
+      return std::nullopt;
+    }
+    std::unordered_map<std::string, std::optional<platform::Frame>> cache;
+    for (const auto& r : regions) {
+      if (!r.IsMap()) {
+        err(r.Mark(), "a region must be a mapping {frame, class, box|ellipse|polygon}");
+        continue;
+      }
+      const auto& fn = r["frame"];
+      const auto& cn = r["class"];
+      if (!fn || !cn) {
+        err(r.Mark(), "a region needs 'frame' and 'class'");
+        continue;
+      }
+      const auto cls = parse_colour_class(cn.Scalar());
+      if (!cls) {
+        err(cn.Mark(), "unknown colour class '" + cn.Scalar() + "' (expected orange, green, white, yellow, blue or none)");
+        continue;
+      }
+      auto it = cache.find(fn.Scalar());
+      if (it == cache.end()) {
+        std::string e;
+        auto img = platform::read_frame_file((dir / fn.Scalar()).string(), width, height, e);
+        if (!img) err(fn.Mark(), "cannot use frame '" + fn.Scalar() + "': " + e);
+        it = cache.emplace(fn.Scalar(), std::move(img)).first;
+        if (it->second) ++rep.frames;
+      }
+      if (!it->second) continue;
+      const platform::Frame& img = *it->second;
+      const YuyvView view = view_of(img);
+
+      // The region's pixel test and bounding box.
+      int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+      std::vector<std::pair<double, double>> poly;
+      enum { Box, Ellipse, Polygon } shape = Box;
+      const YAML::Node* shape_node = nullptr;
+      int shapes = 0;
+      for (const char* key : {"box", "ellipse", "polygon"}) {
+        if (r[key]) ++shapes;
+      }
+      if (shapes != 1) {
+        err(r.Mark(), "a region needs exactly one of 'box', 'ellipse', 'polygon'");
+        continue;
+      }
+      YAML::Node sn;
+      if (r["box"] || r["ellipse"]) {
+        shape = r["box"] ? Box : Ellipse;
+        sn = r["box"] ? r["box"] : r["ellipse"];
+        shape_node = &sn;
+        auto v = ints(sn, 4, err, "region [x0, y0, x1, y1]");
+        if (!v) continue;
+        x0 = (*v)[0], y0 = (*v)[1], x1 = (*v)[2], y1 = (*v)[3];
+      } else {
+        shape = Polygon;
+        sn = r["polygon"];
+        shape_node = &sn;
+        if (!sn.IsSequence() || sn.size() < 3) {
+          err(sn.Mark(), "polygon must be a list of at least 3 points [x, y]");
+          continue;
+        }
+        x0 = y0 = 1 << 30, x1 = y1 = -(1 << 30);
+        bool bad = false;
+        for (const auto& p : sn) {
+          auto v = ints(p, 2, err, "polygon point [x, y]");
+          if (!v) { bad = true; break; }
+          poly.emplace_back((*v)[0], (*v)[1]);
+          x0 = std::min(x0, (*v)[0]), x1 = std::max(x1, (*v)[0]), y0 = std::min(y0, (*v)[1]), y1 = std::max(y1, (*v)[1]);
+        }
+        if (bad) continue;
+      }
+      if (x0 < 0 || y0 < 0 || x1 >= img.width || y1 >= img.height) {
+        err(shape_node->Mark(), "region [" + std::to_string(x0) + ", " + std::to_string(y0) + ", " + std::to_string(x1) +
+                                    ", " + std::to_string(y1) + "] is outside the " + std::to_string(img.width) + "x" +
+                                    std::to_string(img.height) + " frame");
+        continue;
+      }
+      long taken = 0;
+      const double ecx = (x0 + x1) / 2.0, ecy = (y0 + y1) / 2.0;
+      const double erx = (x1 - x0 + 1) / 2.0, ery = (y1 - y0 + 1) / 2.0;
+      for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+          if (shape == Ellipse) {
+            const double dx = (x - ecx) / erx, dy = (y - ecy) / ery;
+            if (dx * dx + dy * dy > 1.0) continue;
+          } else if (shape == Polygon && !in_polygon(poly, x + 0.0, y + 0.0)) {
+            continue;
+          }
+          const Yuv c = view.at(x, y);
+          ++samples[index(*cls)][ColourTable::cell(c.y, c.u, c.v)];
+          ++taken;
+        }
+      }
+      if (taken == 0) {
+        err(shape_node->Mark(), "region is empty (no pixel inside it)");
+        continue;
+      }
+      rep.pixels[index(*cls)] += taken;
+      ++rep.regions[index(*cls)];
+    }
+  } catch (const YAML::Exception& e) {
+    diags.push_back({annotation_path, e.mark.line + 1, e.mark.column + 1, e.msg});
+    return std::nullopt;
+  }
+  if (!err.ok) return std::nullopt;
+  // One sample per cell at the cell's centre, weighted by its pixel count.
+  constexpr int half = (1 << ColourTable::kShift) / 2;
+  for (int c = 0; c < kColourClassCount; ++c) {
+    auto& out = rep.calibration.classes[c].samples;
+    for (const auto& [cell, count] : samples[c]) {
+      const int y = (cell >> (2 * ColourTable::kBits)) & (ColourTable::kSide - 1);
+      const int u = (cell >> ColourTable::kBits) & (ColourTable::kSide - 1);
+      const int v = cell & (ColourTable::kSide - 1);
+      out.push_back({{static_cast<std::uint8_t>((y << ColourTable::kShift) + half),
+                      static_cast<std::uint8_t>((u << ColourTable::kShift) + half),
+                      static_cast<std::uint8_t>((v << ColourTable::kShift) + half)},
+                     count});
+    }
+  }
+  ColourTable table;
+  rep.table = table.build(rep.calibration);
+  return rep;
+}
+
+std::string format_calibration_file(const CalibrationReport& r) {
+  std::string header = "Colour calibration GENERATED by `activa calibrate` from " +
+                       std::filesystem::path(r.calibration.source).filename().string() + ": do not edit by hand.\n";
+  header += r.description;
+  if (!header.empty() && header.back() != '\n') header += '\n';
+  header += "Format: see sim.yaml. Samples are table cells (centre value) weighted by their pixel count.\n";
+  return format_calibration(r.calibration, header);
+}
+
+std::string format_report(const CalibrationReport& r) {
+  std::ostringstream o;
+  o << "frames read: " << r.frames << "\n";
+  o << "class    regions   pixels   cells  contested\n";
+  for (int c = 0; c < kColourClassCount; ++c) {
+    if (c == 0 && r.pixels[0] == 0) continue;
+    char line[128];
+    std::snprintf(line, sizeof line, "%-8s %7d %8ld %7d %10d\n", std::string(kColourClassNames[c]).c_str(),
+                  r.regions[c], r.pixels[c], r.table.cells[c], r.table.contested[c]);
+    o << line;
+  }
+  o << "cells claimed by two classes or more: " << r.table.contested_total << "\n";
+  return o.str();
+}
+
+}  // namespace activa::perception

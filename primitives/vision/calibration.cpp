@@ -1,0 +1,316 @@
+#include "primitives/vision/calibration.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+namespace activa::perception {
+namespace {
+
+using IntField = int DetectorParams::*;
+using RealField = double DetectorParams::*;
+
+// The detector thresholds a file may set, by name (shared by the parser and the writer).
+const std::pair<std::vector<std::pair<std::string, IntField>>, std::vector<std::pair<std::string, RealField>>>&
+detector_fields() {
+  static const std::pair<std::vector<std::pair<std::string, IntField>>, std::vector<std::pair<std::string, RealField>>>
+      fields = {
+          {{"horizon_window", &DetectorParams::horizon_window},
+           {"ball_min_pixels", &DetectorParams::ball_min_pixels},
+           {"goal_min_pixels", &DetectorParams::goal_min_pixels},
+           {"goal_min_height", &DetectorParams::goal_min_height},
+           {"any_ball_min_pixels", &DetectorParams::any_ball_min_pixels}},
+          {{"pixel_aspect", &DetectorParams::pixel_aspect},
+           {"horizon_fill", &DetectorParams::horizon_fill},
+           {"horizon_min_columns", &DetectorParams::horizon_min_columns},
+           {"ball_min_density", &DetectorParams::ball_min_density},
+           {"ball_max_aspect", &DetectorParams::ball_max_aspect},
+           {"ball_horizon_margin", &DetectorParams::ball_horizon_margin},
+           {"ball_max_fill", &DetectorParams::ball_max_fill},
+           {"ball_max_unknown_around", &DetectorParams::ball_max_unknown_around},
+           {"goal_min_density", &DetectorParams::goal_min_density},
+           {"goal_horizon_min", &DetectorParams::goal_horizon_min},
+           {"goal_horizon_max", &DetectorParams::goal_horizon_max},
+           {"goal_post_band", &DetectorParams::goal_post_band},
+           {"goal_posts_min_aspect", &DetectorParams::goal_posts_min_aspect},
+           {"any_ball_min_density", &DetectorParams::any_ball_min_density},
+           {"any_ball_max_density", &DetectorParams::any_ball_max_density},
+           {"any_ball_max_aspect", &DetectorParams::any_ball_max_aspect}}};
+  return fields;
+}
+
+// Collects diagnostics while walking the YAML tree; nodes are only ever read through const
+// references (yaml-cpp's `n = n["x"]` assigns through the node).
+struct Reader {
+  const std::string& file;
+  Diagnostics& diags;
+  bool ok = true;
+
+  void error(const YAML::Mark& m, const std::string& msg) {
+    // yaml-cpp marks are 0-based; a null mark (-1) becomes 0 = unknown.
+    diags.push_back({file, m.line + 1, m.column + 1, msg});
+    ok = false;
+  }
+
+  // A mapping whose keys are all in `allowed` and appear once (yaml-cpp keeps duplicates silently).
+  bool check_map(const YAML::Node& n, const std::string& what, const std::set<std::string>& allowed) {
+    if (!n.IsMap()) {
+      error(n.Mark(), what + " must be a mapping");
+      return false;
+    }
+    std::set<std::string> seen;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.Scalar();
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        error(kv.first.Mark(), "unknown key '" + key + "' in " + what + " (expected one of: " + list + ")");
+      } else if (!seen.insert(key).second) {
+        error(kv.first.Mark(), "duplicate key '" + key + "' in " + what);
+      }
+    }
+    return true;
+  }
+
+  std::optional<long> integer(const YAML::Node& n, long lo, long hi, const std::string& what) {
+    if (!n.IsScalar()) {
+      error(n.Mark(), what + " must be an integer");
+      return std::nullopt;
+    }
+    const std::string& s = n.Scalar();
+    long v = 0;
+    const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || p != s.data() + s.size()) {
+      error(n.Mark(), what + " must be an integer, got '" + s + "'");
+      return std::nullopt;
+    }
+    if (v < lo || v > hi) {
+      error(n.Mark(), what + " " + s + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  std::optional<double> real(const YAML::Node& n, const std::string& what) {
+    if (!n.IsScalar()) {
+      error(n.Mark(), what + " must be a number");
+      return std::nullopt;
+    }
+    const std::string& s = n.Scalar();
+    double v = 0;
+    const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || p != s.data() + s.size()) {
+      error(n.Mark(), what + " must be a number, got '" + s + "'");
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  // A flow or block sequence of `min`..`max` integers in [0, 255].
+  std::optional<std::vector<long>> bytes(const YAML::Node& n, std::size_t min, std::size_t max, const std::string& what) {
+    if (!n.IsSequence() || n.size() < min || n.size() > max) {
+      error(n.Mark(), what + " must be a list of " + std::to_string(min) +
+                          (min == max ? "" : " or " + std::to_string(max)) + " integers");
+      return std::nullopt;
+    }
+    std::vector<long> out;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const auto v = integer(n[i], 0, i < 3 ? 255 : 1000000000L, what);
+      if (!v) return std::nullopt;
+      out.push_back(*v);
+    }
+    return out;
+  }
+
+  template <typename F>
+  void each(const YAML::Node& n, const std::string& what, F&& f) {
+    if (!n.IsSequence()) {
+      error(n.Mark(), what + " must be a list");
+      return;
+    }
+    for (const auto& item : n) f(item);
+  }
+
+  void parse_class(const YAML::Node& n, const std::string& cname, ClassCalibration& c) {
+    if (n.IsNull()) return;  // "yellow:" with nothing: a class this venue does not use
+    if (!check_map(n, "class '" + cname + "'", {"boxes", "yuv", "rgb", "radius", "min_count"})) return;
+    if (const auto& r = n["radius"]) {
+      if (auto v = integer(r, 0, 64, "radius")) c.radius = static_cast<int>(*v);
+    }
+    if (const auto& m = n["min_count"]) {
+      if (auto v = integer(m, 1, 1000000, "min_count")) c.min_count = static_cast<std::uint32_t>(*v);
+    }
+    if (const auto& boxes = n["boxes"]) {
+      each(boxes, "boxes", [&](const YAML::Node& b) {
+        if (!check_map(b, "box", {"y", "u", "v"})) return;
+        YuvBox box;
+        const char* chan[3] = {"y", "u", "v"};
+        for (int k = 0; k < 3; ++k) {
+          const auto& r = b[chan[k]];
+          if (!r) continue;  // channel unrestricted
+          auto v = bytes(r, 2, 2, std::string("box range ") + chan[k]);
+          if (!v) continue;
+          if ((*v)[0] > (*v)[1]) {
+            error(r.Mark(), std::string("box range ") + chan[k] + " [" + std::to_string((*v)[0]) + ", " +
+                                std::to_string((*v)[1]) + "] is empty (min > max)");
+            continue;
+          }
+          box.lo[k] = static_cast<std::uint8_t>((*v)[0]);
+          box.hi[k] = static_cast<std::uint8_t>((*v)[1]);
+        }
+        c.boxes.push_back(box);
+      });
+    }
+    if (const auto& yuv = n["yuv"]) {
+      each(yuv, "yuv", [&](const YAML::Node& s) {
+        if (auto v = bytes(s, 3, 4, "yuv sample [y, u, v] or [y, u, v, count]")) {
+          ColourSample cs{{static_cast<std::uint8_t>((*v)[0]), static_cast<std::uint8_t>((*v)[1]),
+                           static_cast<std::uint8_t>((*v)[2])},
+                          v->size() == 4 ? static_cast<std::uint32_t>((*v)[3]) : 1u};
+          if (cs.count == 0) error(s.Mark(), "yuv sample count must be positive");
+          c.samples.push_back(cs);
+        }
+      });
+    }
+    if (const auto& rgb = n["rgb"]) {
+      each(rgb, "rgb", [&](const YAML::Node& s) {
+        if (auto v = bytes(s, 3, 4, "rgb sample [r, g, b] or [r, g, b, count]")) {
+          const Rgb c3{static_cast<std::uint8_t>((*v)[0]), static_cast<std::uint8_t>((*v)[1]),
+                       static_cast<std::uint8_t>((*v)[2])};
+          c.samples.push_back({rgb_to_yuv(c3), v->size() == 4 ? static_cast<std::uint32_t>((*v)[3]) : 1u});
+        }
+      });
+    }
+  }
+
+  void parse_detector(const YAML::Node& n, DetectorParams& p) {
+    const auto& [ints, reals] = detector_fields();
+    std::set<std::string> allowed = {"subsample"};
+    for (const auto& [k, _] : ints) allowed.insert(k);
+    for (const auto& [k, _] : reals) allowed.insert(k);
+    if (!check_map(n, "detector", allowed)) return;
+    if (const auto& s = n["subsample"]) {
+      if (!s.IsSequence() || s.size() != 2) {
+        error(s.Mark(), "subsample must be [step_x, step_y]");
+      } else {
+        const auto sx = integer(s[0], 1, 8, "subsample step_x");
+        const auto sy = integer(s[1], 1, 8, "subsample step_y");
+        if (sx && *sx != 1 && *sx % 2 != 0) error(s[0].Mark(), "subsample step_x must be 1 or even (YUYV pixel pairs)");
+        if (sx) p.step_x = static_cast<int>(*sx);
+        if (sy) p.step_y = static_cast<int>(*sy);
+      }
+    }
+    for (const auto& [k, member] : ints) {
+      if (const auto& v = n[k]) {
+        if (auto x = integer(v, 0, 10000000, k)) p.*member = static_cast<int>(*x);
+      }
+    }
+    for (const auto& [k, member] : reals) {
+      if (const auto& v = n[k]) {
+        if (auto x = real(v, k)) p.*member = *x;
+      }
+    }
+  }
+};
+
+}  // namespace
+
+bool parse_calibration_node(const YAML::Node& root, const std::string& file_name,
+                            const std::set<std::string>& extra_keys, bool classes_required, ColourCalibration& cal,
+                            Diagnostics& diags) {
+  Reader rd{file_name, diags};
+  std::set<std::string> keys = {"version", "classes", "detector"};
+  keys.insert(extra_keys.begin(), extra_keys.end());
+  if (!rd.check_map(root, extra_keys.empty() ? "calibration" : "file", keys)) return false;
+  if (const auto& v = root["version"]) rd.integer(v, 1, 1, "version");
+  const auto& classes = root["classes"];
+  if (!classes) {
+    if (classes_required) rd.error(root.Mark(), "missing key 'classes'");
+  } else if (!classes.IsMap()) {
+    rd.error(classes.Mark(), "classes must be a mapping of class name to colours");
+  } else {
+    std::set<std::string> seen;
+    for (const auto& kv : classes) {
+      const std::string cname = kv.first.Scalar();
+      const auto cls = parse_colour_class(cname);
+      if (!cls) {
+        rd.error(kv.first.Mark(), "unknown colour class '" + cname +
+                                      "' (expected orange, green, white, yellow, blue or none)");
+        continue;
+      }
+      if (!seen.insert(std::string(name(*cls))).second) {
+        rd.error(kv.first.Mark(), "colour class '" + cname + "' defined twice");
+        continue;
+      }
+      rd.parse_class(kv.second, cname, cal.classes[index(*cls)]);
+    }
+  }
+  if (const auto& d = root["detector"]) rd.parse_detector(d, cal.detector);
+  return rd.ok;
+}
+
+std::optional<ColourCalibration> parse_calibration(const std::string& yaml_text, const std::string& file_name,
+                                                   Diagnostics& diags) {
+  ColourCalibration cal;
+  cal.source = file_name;
+  try {
+    const YAML::Node root = YAML::Load(yaml_text);
+    if (!root || root.IsNull()) {
+      diags.push_back({file_name, 0, 0, "empty calibration file"});
+      return std::nullopt;
+    }
+    if (!parse_calibration_node(root, file_name, {}, true, cal, diags)) return std::nullopt;
+  } catch (const YAML::Exception& e) {
+    diags.push_back({file_name, e.mark.line + 1, e.mark.column + 1, e.msg});
+    return std::nullopt;
+  }
+  return cal;
+}
+
+std::optional<ColourCalibration> load_calibration_file(const std::string& path, Diagnostics& diags) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    diags.push_back({path, 0, 0, "cannot open calibration file"});
+    return std::nullopt;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_calibration(ss.str(), path, diags);
+}
+
+std::string format_calibration(const ColourCalibration& cal, const std::string& header_comment) {
+  std::ostringstream o;
+  std::istringstream hc(header_comment);
+  for (std::string line; std::getline(hc, line);) o << "# " << line << "\n";
+  o << "version: 1\nclasses:\n";
+  for (int i = 0; i < kColourClassCount; ++i) {
+    const auto& c = cal.classes[i];
+    if (i == 0 && c.boxes.empty() && c.samples.empty()) continue;
+    o << "  " << kColourClassNames[i] << ":\n";
+    o << "    radius: " << c.radius << "\n";
+    o << "    min_count: " << c.min_count << "\n";
+    if (!c.boxes.empty()) {
+      o << "    boxes:\n";
+      for (const auto& b : c.boxes)
+        o << "      - {y: [" << int(b.lo[0]) << ", " << int(b.hi[0]) << "], u: [" << int(b.lo[1]) << ", "
+          << int(b.hi[1]) << "], v: [" << int(b.lo[2]) << ", " << int(b.hi[2]) << "]}\n";
+    }
+    if (!c.samples.empty()) {
+      o << "    yuv:  # [y, u, v, pixels]\n";
+      for (const auto& s : c.samples)
+        o << "      - [" << int(s.yuv.y) << ", " << int(s.yuv.u) << ", " << int(s.yuv.v) << ", " << s.count << "]\n";
+    }
+  }
+  const DetectorParams& p = cal.detector;
+  o << "detector:\n  subsample: [" << p.step_x << ", " << p.step_y << "]\n";
+  const auto& [ints, reals] = detector_fields();
+  for (const auto& [k, m] : ints) o << "  " << k << ": " << p.*m << "\n";
+  for (const auto& [k, m] : reals) o << "  " << k << ": " << p.*m << "\n";
+  return o.str();
+}
+
+}  // namespace activa::perception

@@ -1,0 +1,62 @@
+// A colour calibration: per colour class the YUV boxes and sample colours that define it, plus
+// the detector thresholds for the venue. Parsed from YAML (format: calibration/sim.yaml's
+// header) with every problem reported as file:line:col; the lookup table is built from it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "primitives/vision/colour_class.hpp"
+#include "primitives/vision/detector_params.hpp"
+#include "primitives/vision/diagnostic.hpp"
+#include "primitives/vision/image.hpp"
+
+namespace YAML {
+class Node;
+}
+
+namespace activa::perception {
+
+struct YuvBox {  // inclusive ranges
+  std::array<std::uint8_t, 3> lo{0, 0, 0};
+  std::array<std::uint8_t, 3> hi{255, 255, 255};
+};
+
+struct ColourSample {
+  Yuv yuv;
+  std::uint32_t count = 1;  // weight: how many pixels had this value
+};
+
+struct ClassCalibration {
+  std::vector<YuvBox> boxes;          // claimed outright
+  std::vector<ColourSample> samples;  // claimed with a neighbourhood of `radius`
+  int radius = 8;                     // YUV units (Chebyshev), rounded to table cells
+  std::uint32_t min_count = 1;        // samples a table cell needs before it counts (noise gate)
+};
+
+struct ColourCalibration {
+  std::string source;  // file name, for messages
+  std::array<ClassCalibration, kColourClassCount> classes{};  // [0] (None) unused
+  DetectorParams detector;
+};
+
+// Parse a calibration. Never throws: on failure returns nullopt and appends to `diags`.
+std::optional<ColourCalibration> parse_calibration(const std::string& yaml_text, const std::string& file_name,
+                                                   Diagnostics& diags);
+std::optional<ColourCalibration> load_calibration_file(const std::string& path, Diagnostics& diags);
+
+// The same on an already loaded YAML mapping, for files that embed calibration sections
+// (annotation files): `extra_keys` are allowed besides version/classes/detector. Returns false
+// (diagnostics appended) on any error.
+bool parse_calibration_node(const YAML::Node& root, const std::string& file_name,
+                            const std::set<std::string>& extra_keys, bool classes_required, ColourCalibration& cal,
+                            Diagnostics& diags);
+
+// Writes a calibration in the same format (used by calibrate_from_annotations).
+std::string format_calibration(const ColourCalibration& cal, const std::string& header_comment);
+
+}  // namespace activa::perception
