@@ -14,7 +14,7 @@ namespace activa::primitives {
 enum class Moving { Stopped, Straight, Turning };
 
 struct Body : Component {
-  Body() : Component("Body", 10.0) {}
+  Body() : Component(10.0) {}
 
   NumberIn v = number_in("v", 0, -1, 1, "straight: forward (+) / backward (-); has priority over w");
   NumberIn w = number_in("w", 0, -1, 1, "turn: left (+) / right (-); used only when v = 0");

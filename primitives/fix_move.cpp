@@ -29,7 +29,7 @@ enum class Phase { Idle, Aligning, Playing, Done, Failed };
 
 struct FixMove : Component {
   // Fast enough that the alignment walk stops within a millimetre of its time.
-  FixMove() : Component("FixMove", 50.0) {}
+  FixMove() : Component(50.0) {}
 
   // The paper's set: three kicks x two legs, two get-ups. Each is motions/<name>.mov.
   EnumIn<> movement = enum_in("movement",

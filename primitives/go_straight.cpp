@@ -8,7 +8,7 @@ namespace activa::primitives {
 
 struct GoStraight : Component {
   // Body's rate, so a child it starts steps in the same cycles as Body modulates it.
-  GoStraight() : Component("GoStraight", 10.0) {}
+  GoStraight() : Component(10.0) {}
 
   NumberIn speed = number_in("speed", 0, -1, 1, "forward (+) / backward (-), fraction of the walk's max speed");
   NumberIn sideways = number_in("sideways", 0, -1, 1, "left (+) / right (-) at the same time, fraction of max");

@@ -24,7 +24,7 @@ enum class HeadMode { Velocity, Position };
 
 struct Head : Component {
   // The camera's frame rate: a faster loop would only act on the same image again.
-  Head() : Component("Head", 30.0) {}
+  Head() : Component(30.0) {}
 
   EnumIn<HeadMode> mode = enum_in<HeadMode>("mode", {"velocity", "position"}, HeadMode::Velocity);
   NumberIn pan = number_in("pan", 0, -1, 1, "velocity mode: error, +1 = target at the image's right edge");

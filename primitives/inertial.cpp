@@ -9,7 +9,7 @@
 namespace activa {
 
 struct Inertial : Component {
-  Inertial() : Component("Inertial", 30.0) {}
+  Inertial() : Component(30.0) {}
 
   NumberIn fallen_deg = number_in("fallen_deg", 60, 10, 90, "torso tilt beyond which the robot is lying");
   BoolOut fallen = bool_out("fallen");

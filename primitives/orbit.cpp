@@ -10,7 +10,7 @@
 namespace activa::primitives {
 
 struct Orbit : Component {
-  Orbit() : Component("Orbit", 10.0) {}
+  Orbit() : Component(10.0) {}
 
   NumberIn direction = number_in("direction", 0, -1, 1, "+1 turns the robot left (walking right) around the point");
   NumberIn radius = number_in("radius_m", 0.25, 0.1, 1.0, "distance of the point ahead");

@@ -28,7 +28,7 @@ std::string default_calibration_path() { return ACTIVA_PERCEPTION_CALIBRATION_DI
 
 class Perception : public Component {
  public:
-  Perception() : Component("Perception", 30.0) {}
+  Perception() : Component(30.0) {}
 
   EnumIn<CameraChoice> camera = enum_in<CameraChoice>("camera", {"bottom", "top"}, CameraChoice::Bottom);
   EnumIn<StimulusChoice> stimulus =

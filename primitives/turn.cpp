@@ -8,7 +8,7 @@ namespace activa::primitives {
 
 struct Turn : Component {
   // Body's rate, so a child it starts steps in the same cycles as Body modulates it.
-  Turn() : Component("Turn", 10.0) {}
+  Turn() : Component(10.0) {}
 
   NumberIn speed = number_in("speed", 0, -1, 1, "left / counter-clockwise (+), right (-); fraction of max");
 

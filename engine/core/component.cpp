@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/core/engine.hpp"
 
 namespace activa {
 
@@ -66,12 +65,6 @@ void Component::clear_ports() {
   outputs_.clear();
 }
 
-int Component::declare_child(std::string name, Role role) {
-  child_decls_.push_back({std::move(name), role, nullptr});
-  if (engine_) engine_->mark_unwired();
-  return static_cast<int>(child_decls_.size() - 1);
-}
-
 void Component::set_default_rate(double hz) {
   const bool overridden = rate_hz_ != default_rate_hz_;
   default_rate_hz_ = hz;
@@ -81,7 +74,6 @@ void Component::set_default_rate(double hz) {
   }
 }
 
-void Component::clear_children() { child_decls_.clear(); }
 
 NumberIn Component::number_in(std::string name, double def, double min, double max, std::string doc) {
   PortSpec p;
@@ -142,19 +134,6 @@ int Component::declare_enum_output(std::string name, std::initializer_list<const
   p.max = static_cast<double>(p.choices.size()) - 1;
   p.doc = std::move(doc);
   return declare_output(std::move(p));
-}
-
-void Component::activate(Component& child, Role role) {
-  if (!engine_) throw std::logic_error(name_ + ": activate() before the component was added to an engine");
-  engine_->hold(this, child, role);
-}
-
-void Component::release(Component& child) {
-  if (engine_) engine_->unhold(this, child);
-}
-
-void Component::release_all_children() {
-  while (!children_.empty()) release(*children_.back().child);
 }
 
 bool Component::holds(const Component& child) const {

@@ -5,7 +5,7 @@
 // Writing one takes one short file:
 //
 //   struct ObstacleDetector : activa::Component {
-//     ObstacleDetector() : Component("ObstacleDetector", 10.0) {}
+//     ObstacleDetector() : Component(10.0) {}  // 10 Hz; the name comes from the registration
 //     activa::NumberIn distance = number_in("distance_mm", 500, 0, 2500, "warn below this");
 //     activa::EnumOut<Side> side = enum_out<Side>("obstacle", {"none", "front", "left", "right"});
 //     void step(const activa::Context& ctx) override { ... side.set(Side::Front); }
@@ -148,13 +148,15 @@ class Child : public ChildRef {
 
 class Component {
  public:
+  // A registered component gets its name from its registration line (the name is written once);
+  // a component made from data (a YAML state machine) or in a test names itself.
+  explicit Component(double rate_hz) : Component(std::string(), rate_hz) {}
   Component(std::string name, double rate_hz);
   virtual ~Component();
   Component(const Component&) = delete;
   Component& operator=(const Component&) = delete;
 
   const std::string& name() const { return name_; }
-  double default_rate_hz() const { return default_rate_hz_; }
   double rate_hz() const { return rate_hz_; }
   Nanos period() const { return period_; }
 
@@ -194,7 +196,6 @@ class Component {
   void activate(const ChildRef& child) { activate(child.component(), decl_role(child)); }
   void release(Component& child);
   void release(const ChildRef& child) { release(child.component()); }
-  void release_all_children();
   bool holds(const Component& child) const;
 
   struct Edge {
@@ -227,12 +228,12 @@ class Component {
   int declare_output(PortSpec spec);
   void clear_ports();
   int declare_child(std::string name, Role role);
-  void clear_children();
   void set_output(int i, double v) { outputs_[static_cast<std::size_t>(i)] = v; }
   void set_default_rate(double hz);
 
  private:
   friend class Engine;
+  friend struct Registrar;
   friend class NumberIn;
   friend class NumberOut;
   friend class ChildRef;

@@ -23,6 +23,7 @@ Engine::~Engine() {
 
 Component& Engine::add(std::unique_ptr<Component> c) {
   if (!c) throw std::invalid_argument("Engine::add: null component");
+  if (c->name().empty()) throw std::invalid_argument("Engine::add: a component without a name (register it, or name it)");
   if (find(c->name())) throw std::invalid_argument("Engine::add: a component named '" + c->name() + "' exists");
   c->engine_ = this;
   c->id_ = static_cast<int>(components_.size());
@@ -46,10 +47,6 @@ void Engine::activate(std::string_view name) {
   Component* c = find(name);
   if (!c) throw std::invalid_argument("Engine::activate: no component named '" + std::string(name) + "'");
   activate(*c);
-}
-
-bool Engine::root_holds(const Component& c) const {
-  return std::any_of(root_children_.begin(), root_children_.end(), [&](const auto& e) { return e.child == &c; });
 }
 
 void Engine::wire() {
@@ -268,6 +265,23 @@ void Engine::snapshot(Snapshot& out) const {
     for (std::size_t k = 0; k < c.output_specs_.size(); ++k)
       s.outputs.push_back({&c.output_specs_[k], c.outputs_[k]});
   }
+}
+
+// A component's activation of its children and its declarations of them are edits of the
+// activation tree, which the engine keeps; they live here so that a component needs no engine.
+void Component::activate(Component& child, Role role) {
+  if (!engine_) throw std::logic_error(name_ + ": activate() before the component was added to an engine");
+  engine_->hold(this, child, role);
+}
+
+void Component::release(Component& child) {
+  if (engine_) engine_->unhold(this, child);
+}
+
+int Component::declare_child(std::string name, Role role) {
+  child_decls_.push_back({std::move(name), role, nullptr});
+  if (engine_) engine_->mark_unwired();
+  return static_cast<int>(child_decls_.size() - 1);
 }
 
 }  // namespace activa

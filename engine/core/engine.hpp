@@ -35,15 +35,12 @@ class Engine {
   Component& add(std::unique_ptr<Component> c);
   void add_registered();  // every component registered with ACTIVA_REGISTER_COMPONENT
   Component* find(std::string_view name) const;
-  template <class T>
-  T* find_as(std::string_view name) const { return dynamic_cast<T*>(find(name)); }
   const std::vector<std::unique_ptr<Component>>& components() const { return components_; }
 
   // The root holds the top of the tree (the Player, say).
   void activate(Component& c) { hold(nullptr, c, Role::Provider); }
   void activate(std::string_view name);
   void release(Component& c) { unhold(nullptr, c); }
-  bool root_holds(const Component& c) const;
 
   // Lets every component load what it needs before the control loop starts (once the services
   // are provided), so the first cycles do not pay for it.

@@ -19,4 +19,9 @@ Registrar::Registrar(const char* name, std::function<std::unique_ptr<Component>(
   table().push_back({name, std::move(make)});
 }
 
+std::unique_ptr<Component> Registrar::named(std::unique_ptr<Component> c, const char* name) {
+  c->name_ = name;
+  return c;
+}
+
 }  // namespace activa

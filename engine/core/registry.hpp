@@ -20,9 +20,12 @@ const std::vector<Registration>& registered_components();
 
 struct Registrar {
   Registrar(const char* name, std::function<std::unique_ptr<Component>()> make);
+  // Gives a registered component its type's name.
+  static std::unique_ptr<Component> named(std::unique_ptr<Component> c, const char* name);
 };
 
 }  // namespace activa
 
 #define ACTIVA_REGISTER_COMPONENT(Type) \
-  static const ::activa::Registrar activa_registrar_##Type{#Type, [] { return std::make_unique<Type>(); }}
+  static const ::activa::Registrar activa_registrar_##Type{                                 \
+      #Type, [] { return ::activa::Registrar::named(std::make_unique<Type>(), #Type); }}

@@ -20,12 +20,20 @@ std::vector<std::string> folders_of(const std::vector<std::string>& paths) {
   }
   return dirs;
 }
+
+// What the behaviour files may activate besides each other: the engine's C++ components.
+Catalogue native_components(const Engine& engine) {
+  Catalogue c;
+  for (const auto& comp : engine.components())
+    if (!dynamic_cast<const FsmComponent*>(comp.get())) c.add(Catalogue::describe(*comp));
+  return c;
+}
 }  // namespace
 
 BehaviorLibrary::BehaviorLibrary(Engine& engine, std::vector<std::string> paths)
     : engine_(engine),
       paths_(std::move(paths)),
-      base_(Catalogue::of_engine(engine)),
+      base_(native_components(engine)),
       files_(std::make_unique<FileWatcher>(folders_of(paths_))) {}
 
 BehaviorLibrary::~BehaviorLibrary() {

@@ -1,8 +1,6 @@
 #include "engine/language/catalogue.hpp"
 
 #include "engine/core/component.hpp"
-#include "engine/core/engine.hpp"
-#include "engine/language/fsm_component.hpp"
 #include "engine/core/registry.hpp"
 
 namespace activa {
@@ -36,12 +34,6 @@ const Catalogue& Catalogue::registered() {
   return cat;
 }
 
-Catalogue Catalogue::of_engine(const Engine& engine) {
-  Catalogue c;
-  for (const auto& comp : engine.components())
-    if (!dynamic_cast<const FsmComponent*>(comp.get())) c.add(describe(*comp));
-  return c;
-}
 
 void Catalogue::add(ComponentInfo info) {
   const std::string name = info.name;

@@ -26,8 +26,6 @@ class Catalogue {
  public:
   // The registered C++ components (instantiated once per process to read their declarations).
   static const Catalogue& registered();
-  // The C++ (not state machine) components of an engine.
-  static Catalogue of_engine(const class Engine& engine);
   static ComponentInfo describe(const class Component& c);
 
   void add(ComponentInfo info);

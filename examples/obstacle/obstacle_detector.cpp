@@ -9,7 +9,7 @@ namespace activa::examples {
 enum class Obstacle { None, Front, Left, Right };
 
 struct ObstacleDetector : Component {
-  ObstacleDetector() : Component("ObstacleDetector", 10.0) {}
+  ObstacleDetector() : Component(10.0) {}
 
   NumberIn distance = number_in("distance_mm", 400, 0, 2550, "report obstacles nearer than this");
   EnumOut<Obstacle> obstacle = enum_out<Obstacle>("obstacle", {"none", "front", "left", "right"});

@@ -29,7 +29,6 @@ class Renderer {
               const std::vector<Body>& bodies, std::size_t skip, Frame& out);
 
   // The last image before noise and gain, channels (Y, U, V): for tests and debugging.
-  const cv::Mat& yuv_image() const { return img_; }
 
   void set_noise_sigma(double sigma);
   void set_gain(double gain) { gain_ = gain; }

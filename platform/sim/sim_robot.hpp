@@ -64,7 +64,6 @@ class SimRobot : public Robot {
   void set_pose(const Eigen::Vector3d& pose);
   void set_head_angles(double yaw, double pitch);  // immediately, clamped
   Stance stance() const { return stance_; }
-  FallSide fallen_side() const { return side_; }
   const RobotConfig& config() const { return cfg_; }
   Renderer& renderer() { return renderer_; }
   Eigen::Isometry3d world_T_camera(CameraId id) const;

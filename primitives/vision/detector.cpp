@@ -102,15 +102,6 @@ bool judge_any_ball(const Blob& b, const ClassImage& img, const Horizon& hz, con
   return hz.valid && b.cy >= hz.at(b.cx) - p.ball_horizon_margin;
 }
 
-Detection detect_ball(std::span<const Blob> blobs, const ClassImage& img, const Horizon& hz, const DetectorParams& p) {
-  const Blob* best = nullptr;
-  for (const Blob& b : blobs) {
-    if (b.cls != ColourClass::Orange || judge_ball(b, img, hz, p) != BallVerdict::Ok) continue;
-    if (!best || b.pixels > best->pixels) best = &b;
-  }
-  return best ? from_blob(*best, img) : Detection{};
-}
-
 int detect_balls(std::span<const Blob> blobs, const ClassImage& img, const Horizon& hz, const DetectorParams& p,
                  bool any_ball, std::span<Detection> out) {
   int n = 0;
@@ -150,17 +141,6 @@ void refine_post_feet(Detection& goal, const YuyvView& img, const ColourTable& t
       }
     }
   }
-}
-
-Detection detect_any_ball(std::span<const Blob> blobs, const ClassImage& img, const Horizon& hz,
-                          const DetectorParams& p) {
-  const Blob* best = nullptr;
-  for (const Blob& b : blobs) {
-    if (!judge_any_ball(b, img, hz, p)) continue;
-    // Every candidate passed the roundness rules already: the biggest (nearest) wins.
-    if (!best || b.pixels > best->pixels) best = &b;
-  }
-  return best ? from_blob(*best, img) : Detection{};
 }
 
 Detection detect_goal(ColourClass cls, std::span<const Blob> blobs, const ClassImage& img, const Horizon& hz,

@@ -28,8 +28,6 @@ bool judge_any_ball(const Blob& b, const ClassImage& img, const Horizon& hz, con
 int detect_balls(std::span<const Blob> blobs, const ClassImage& img, const Horizon& hz, const DetectorParams& p,
                  bool any_ball, std::span<Detection> out);
 
-// Best ball among the orange blobs (the biggest that passes the rules).
-Detection detect_ball(std::span<const Blob> blobs, const ClassImage& img, const Horizon& hz, const DetectorParams& p);
 // The goal of one colour: the biggest passing blob merged with the passing blobs beside it at
 // the same height (a crossbar out of view leaves two separate posts), plus its post bottoms.
 Detection detect_goal(ColourClass cls, std::span<const Blob> blobs, const ClassImage& img, const Horizon& hz,
@@ -38,7 +36,5 @@ Detection detect_goal(ColourClass cls, std::span<const Blob> blobs, const ClassI
 // the ground. This moves each foot of a goal with posts_visible to the lowest full-resolution
 // row of the goal's colour below it (a few pixels around the foot's column are read).
 void refine_post_feet(Detection& goal, const YuyvView& img, const ColourTable& table, int step_y);
-
-Detection detect_any_ball(std::span<const Blob> blobs, const ClassImage& img, const Horizon& hz, const DetectorParams& p);
 
 }  // namespace activa::perception

@@ -9,14 +9,14 @@ namespace {
 enum class CheckMode { Slow, Fast };
 
 struct CheckSensor : Component {
-  CheckSensor() : Component("CheckSensor", 100) {}
+  CheckSensor() : Component(100) {}
   NumberOut x = number_out("x");
   BoolOut seen = bool_out("seen");
   void step(const Context&) override {}
 };
 
 struct CheckMotor : Component {
-  CheckMotor() : Component("CheckMotor", 100) {}
+  CheckMotor() : Component(100) {}
   NumberIn speed = number_in("speed", 0, -1, 1);
   BoolIn on = bool_in("on", false);
   EnumIn<CheckMode> mode = enum_in<CheckMode>("mode", {"slow", "fast"}, CheckMode::Slow);
