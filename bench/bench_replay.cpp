@@ -6,10 +6,8 @@
 
 #include <filesystem>
 
-#include "engine/core/engine.hpp"
-#include "platform/replay/replay_robot.hpp"
 #include "primitives/vision/calibrate.hpp"
-#include "primitives/perception_settings.hpp"
+#include "tools/runner/replay_run.hpp"
 
 namespace {
 
@@ -18,39 +16,31 @@ using namespace activa;
 const std::string kData = std::string(ACTIVA_SOURCE_DIR) + "/../shared/datasets/nao-2009";
 const std::string kCal = std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration";
 
-// One engine cycle a frame; the frame is decoded once (cache) and re-delivered as a new image, so
-// what is measured is the component's step: camera check, vision pipeline, publishing the ports.
+// One engine cycle a frame (the replay run `activa perceive` takes); the frame is decoded once
+// (cache) and re-delivered as a new image, so what is measured is the component's step: camera
+// check, vision pipeline, publishing the ports.
 void BM_Replay_PerceptionComponent_640x240(benchmark::State& st) {
   const std::string frame = kData + "/frames/bh2009_img000.yuyv";
   if (!std::filesystem::exists(frame)) {
     st.SkipWithError("needs ../shared/datasets/nao-2009");
     return;
   }
-  platform::ReplayOptions o;
-  o.files = {frame};
-  o.width = 640;
-  o.height = 240;
-  o.loop = o.cache = true;
-  platform::ReplayRobot robot(o);
-  SimClock clock;
-  Engine engine(clock);
-  engine.add_registered();
-  perception::PerceptionSettings settings{kCal + "/nao2009_lab.yaml", {}};
-  engine.provide<platform::Robot>(&robot);
-  engine.provide(&settings);
-  Component* p = engine.find("Perception");
-  p->set_input(p->input_index("camera"), 1);  // top: the camera of the log
-  p->set_input(p->input_index("stimulus"), static_cast<double>(st.range(0)));
-  engine.activate(*p);
-  const int fresh = p->output_index("frame_fresh"), ball = p->output_index("ball_visible");
+  tools::ReplayRunOptions o;
+  o.frames.files = {frame};
+  o.frames.width = 640;
+  o.frames.height = 240;  // the camera: top, the camera of the log
+  o.frames.loop = o.frames.cache = true;
+  o.calibration = kCal + "/nao2009_lab.yaml";
+  tools::ReplayRun replay(o);
+  Component& p = replay.perception();
+  p.set_input(p.input_index("stimulus"), static_cast<double>(st.range(0)));
+  const int fresh = p.output_index("frame_fresh"), ball = p.output_index("ball_visible");
   std::int64_t misses = 0;
   for (auto _ : st) {
-    robot.advance();
-    clock.set(seconds_to_nanos(robot.time()));
-    engine.cycle();
-    misses += p->output(fresh) == 0.0;
+    replay.next();
+    misses += p.output(fresh) == 0.0;
   }
-  st.SetLabel(std::string(p->output(ball) != 0.0 ? "ball found" : "NO BALL") +
+  st.SetLabel(std::string(p.output(ball) != 0.0 ? "ball found" : "NO BALL") +
               (misses ? ", FRAMES NOT PROCESSED" : ""));
 }
 BENCHMARK(BM_Replay_PerceptionComponent_640x240)

@@ -5,7 +5,7 @@
 // the input image's own grid, x/y the paper's normalised [-1, 1] coordinates.
 //
 // The component exposes only some results as ports; the boxes, posts and horizon come from the
-// vision pipeline it used for this very frame, handed over by the PerceptionObserver service.
+// vision pipeline it used for this very frame, handed over by the replay run's frame observer.
 //
 // A bad frame (missing, truncated, wrongly sized, undecodable) prints "file: message" on stderr
 // and a JSON line with "error"; the other frames are still processed; the exit code is 1.
@@ -17,15 +17,12 @@
 #include <string>
 #include <vector>
 
-#include "engine/core/engine.hpp"
-#include "platform/replay/replay_robot.hpp"
 #include "primitives/vision/annotate.hpp"
 #include "primitives/vision/calibration.hpp"
 #include "primitives/vision/detections_json.hpp"
-#include "primitives/perception_observer.hpp"
-#include "primitives/perception_settings.hpp"
 #include "primitives/vision/vision.hpp"
 #include "tools/command.hpp"
+#include "tools/runner/replay_run.hpp"
 
 namespace {
 
@@ -85,72 +82,52 @@ void run_perceive(const PerceiveArgs& a) {
     }
   }
 
-  platform::ReplayOptions opts;
-  opts.files = a.frames;
-  opts.width = width;
-  opts.height = height;
-  opts.camera = a.camera == "bottom" ? platform::CameraId::Bottom : platform::CameraId::Top;
-  opts.head_yaw = a.head_yaw_deg * M_PI / 180.0;
-  opts.head_pitch = a.head_pitch_deg * M_PI / 180.0;
-  std::optional<platform::ReplayRobot> robot;
+  tools::ReplayRunOptions opts;
+  opts.frames.files = a.frames;
+  opts.frames.width = width;
+  opts.frames.height = height;
+  opts.frames.camera = a.camera == "bottom" ? platform::CameraId::Bottom : platform::CameraId::Top;
+  opts.frames.head_yaw = a.head_yaw_deg * M_PI / 180.0;
+  opts.frames.head_pitch = a.head_pitch_deg * M_PI / 180.0;
+  opts.calibration = a.calibration;
+  opts.stimulus = a.stimulus;
+  std::optional<tools::ReplayRun> replay;
   try {
-    robot.emplace(opts);
+    replay.emplace(opts);
   } catch (const std::exception& e) {
     fail(e.what());
     return;
   }
-
-  SimClock clock;
-  Engine engine(clock);
-  engine.add_registered();
-  perception::PerceptionSettings settings{a.calibration, {}};
-  bool processed = false;
-  perception::PerceptionObserver observer{[&](const platform::Frame& f, const perception::Vision& v) {
-    processed = true;
-    const std::string name = fs::path(robot->current_file()).filename().string();
+  replay->on_frame([&](const platform::Frame& f, const perception::Vision& v) {
+    const std::string name = fs::path(replay->robot().current_file()).filename().string();
     std::cout << perception::detections_json(v.detections(), name) << "\n";
     if (a.annotate.empty()) return;
     const std::string png = (fs::path(a.annotate) / (fs::path(name).stem().string() + ".png")).string();
     const std::string err = perception::write_annotation_png(png, {f.yuyv.data(), f.width, f.height}, v);
     if (!err.empty()) fail(err);
-  }};
-  engine.provide<platform::Robot>(&*robot);
-  engine.provide(&settings);
-  engine.provide(&observer);
-  bool engine_error = false;
-  engine.on_error([&](const Component& c, const char* what) {
-    engine_error = true;
-    fail(c.name() + ": error: " + what);
   });
+  auto engine_failed = [&] {
+    for (const auto& e : replay->errors()) fail(e);
+    return !replay->errors().empty();
+  };
+  if (engine_failed()) return;
 
-  Component* perception = engine.find("Perception");
-  if (!perception) {
-    fail("perceive: error: no Perception component is registered");
-    return;
-  }
-  perception->set_input(perception->input_index("camera"), a.camera == "bottom" ? 0 : 1);
-  const char* choices[] = {"ball", "goals", "any_ball", "everything"};
-  for (int i = 0; i < 4; ++i)
-    if (a.stimulus == choices[i]) perception->set_input(perception->input_index("stimulus"), i);
-  engine.activate(*perception);
-  if (engine_error) return;
-
-  while (!robot->done()) {
-    const bool ok = robot->advance();
-    const std::string name = fs::path(robot->current_file()).filename().string();
-    if (!ok) {
-      fail(robot->error());
-      perception::Detections nothing;  // the same line format, nothing visible, and why
-      nothing.error = robot->error();
-      std::cout << perception::detections_json(nothing, name) << "\n";
-      continue;
+  for (;;) {
+    const auto outcome = replay->next();
+    if (outcome == tools::ReplayRun::Outcome::Done) return;
+    if (outcome == tools::ReplayRun::Outcome::EngineError) {
+      engine_failed();
+      return;
     }
-    clock.set(seconds_to_nanos(robot->time()));
-    processed = false;
-    engine.cycle();
-    if (engine_error) return;
-    // Each frame is 1/fps after the last and Perception runs at that rate: it is due every cycle.
-    if (!processed) fail(robot->current_file() + ": error: Perception did not process this frame");
+    const std::string& file = replay->robot().current_file();
+    if (outcome == tools::ReplayRun::Outcome::BadFrame) {
+      fail(replay->robot().error());
+      perception::Detections nothing;  // the same line format, nothing visible, and why
+      nothing.error = replay->robot().error();
+      std::cout << perception::detections_json(nothing, fs::path(file).filename().string()) << "\n";
+    } else if (outcome == tools::ReplayRun::Outcome::NotProcessed) {
+      fail(file + ": error: Perception did not process this frame");
+    }
   }
 }
 

@@ -1,12 +1,11 @@
 // `activa score`: the closed-loop acceptance run. The forward player from N seeded random
 // starts (robot anywhere in its half, ball anywhere), each until its first goal or the time
 // limit; prints one line per start and the score with the median time to goal.
-#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
 #include "tools/command.hpp"
-#include "tools/runner/player_run.hpp"
+#include "tools/runner/sim_run.hpp"
 
 namespace activa::tools {
 namespace {
@@ -24,10 +23,10 @@ int run(const ScoreArgs& a) {
   std::vector<double> frame_costs;
   for (int i = 0; i < a.starts; ++i) {
     const std::uint64_t seed = a.first_seed + static_cast<std::uint64_t>(i);
-    PlayerRunOptions o;
+    SimRunOptions o;
     o.behaviors = a.behaviors;
     o.stop_at_first_goal = true;
-    const PlayerRunResult r = run_player(platform::random_start(seed, a.limit), o);
+    const SimRunResult r = run_sim(platform::random_start(seed, a.limit), o);
     if (!r.ran) {
       std::cerr << to_text(r.diagnostics);
       return 1;
@@ -42,14 +41,12 @@ int run(const ScoreArgs& a) {
                 r.own_goals() ? "  OWN GOAL" : "", r.falls, r.camera_switches);
     std::fflush(stdout);
   }
-  std::sort(times.begin(), times.end());
-  std::sort(frame_costs.begin(), frame_costs.end());
-  const double median = times.empty() ? -1 : times[times.size() / 2];
+  const double median = times.empty() ? -1 : spread_of(times).median;
   std::printf("scored %d of %d within %.0f s, %d own goals, median time to goal %.1f s\n", scored, a.starts, a.limit,
               own, median);
-  if (!frame_costs.empty())
-    std::printf("sense-think-act CPU per camera cycle: median %.0f us, max %.0f us over %zu frames\n",
-                frame_costs[frame_costs.size() / 2], frame_costs.back(), frame_costs.size());
+  if (const Spread c = spread_of(frame_costs); c.n > 0)
+    std::printf("sense-think-act CPU per camera cycle: median %.0f us, max %.0f us over %zu frames\n", c.median, c.max,
+                c.n);
   return 0;
 }
 

@@ -4,7 +4,8 @@
 #include <random>
 
 #include "tools/command.hpp"
-#include "tools/runner/player_run.hpp"
+#include "tools/runner/sim_run.hpp"
+#include "tools/runner/summary.hpp"
 
 namespace activa::tools {
 namespace {
@@ -38,7 +39,7 @@ int run(const SimArgs& a) {
     std::cout << "random start, seed " << seed << " (rerun with --seed " << seed << ")\n";
   }
   std::filesystem::create_directories(a.out);
-  PlayerRunOptions o;
+  SimRunOptions o;
   o.behaviors = a.behaviors;
   o.root = a.root;
   o.watch = !a.no_watch;
@@ -55,7 +56,7 @@ int run(const SimArgs& a) {
   o.run.progress = &std::cout;
   std::cout << "robot at (" << sc.robot_pose.x() << ", " << sc.robot_pose.y() << ", " << sc.robot_pose.z()
             << " rad), ball at (" << sc.ball.x() << ", " << sc.ball.y() << "), " << sc.duration << " s\n";
-  const PlayerRunResult r = run_player(sc, o);
+  const SimRunResult r = run_sim(sc, o);
   if (!r.ran) {
     std::cerr << to_text(r.diagnostics);
     return 1;

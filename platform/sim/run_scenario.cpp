@@ -51,6 +51,7 @@ Loaded<RunSummary> run_scenario(const Scenario& sc, const RunOptions& opt, const
     return out;
   }
   Simulator& sim = **made.value;
+  sim.referee().set_rules(opt.referee);
   RunSummary summary;
 
   std::unique_ptr<EventLog> log;

@@ -25,6 +25,7 @@ struct RunOptions {
   double cycle = 0.01;           // controller period; the hook runs once per cycle
   bool realtime = false;         // pace the run at wall-clock speed (a person watching)
   std::ostream* progress = nullptr;  // "sim 12.0/120.0 s" lines every 10 % of the run
+  RefereeRules referee;          // what the referee does to the ball (nothing by default)
   std::function<bool(const Simulator&)> stop;  // ends the run early when it returns true
   std::function<void(Simulator&, EventLog*)> on_end;  // last words, while the simulator still exists
 };

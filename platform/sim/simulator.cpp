@@ -112,6 +112,7 @@ void Simulator::sample() {
 }
 
 void Simulator::step(double dt) {
+  referee_.officiate(world_);  // between steps, where the controller's cycle left the world
   const double h_max = setup_.sim.physics_dt;
   double left = dt;
   while (left > 1e-12) {

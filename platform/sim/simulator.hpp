@@ -8,6 +8,7 @@
 
 #include "platform/config.hpp"
 #include "platform/event_log.hpp"
+#include "platform/sim/referee.hpp"
 #include "platform/sim/run_pictures.hpp"
 #include "platform/sim/scenario.hpp"
 #include "platform/sim/sim_robot.hpp"
@@ -28,6 +29,9 @@ class Simulator {
   SimRobot& robot() { return *robot_; }
   const SimSetup& setup() const { return setup_; }
   double time() const { return world_.time(); }
+  // Off until given rules; it looks at the ball at the start of every step().
+  Referee& referee() { return referee_; }
+  const Referee& referee() const { return referee_; }
 
   void step(double dt);
 
@@ -46,6 +50,7 @@ class Simulator {
   SimSetup setup_;
   World world_;
   std::unique_ptr<SimRobot> robot_;
+  Referee referee_;
   std::vector<ScenarioEvent> pending_;  // sorted by time
   std::size_t next_event_ = 0;
   EventLog* log_ = nullptr;

@@ -3,12 +3,11 @@
 // simulated seconds, with no own goals. The same runs as `build/activa score`. No timing
 // assertion: the sense-think-act CPU is printed (median and max), never asserted, so the test
 // does not depend on the machine's load.
-#include <algorithm>
 #include <cstdio>
 
 #include <gtest/gtest.h>
 
-#include "tools/runner/player_run.hpp"
+#include "tools/runner/sim_run.hpp"
 
 namespace activa::test {
 namespace {
@@ -21,9 +20,9 @@ TEST(Acceptance, TwentySeededRandomStartsScoreAtLeastEighteenWithNoOwnGoals) {
   std::string report;
   for (int seed = 1; seed <= kStarts; ++seed) {
     const platform::Scenario sc = platform::random_start(static_cast<std::uint64_t>(seed), kLimit);
-    tools::PlayerRunOptions o;
+    tools::SimRunOptions o;
     o.stop_at_first_goal = true;
-    const tools::PlayerRunResult r = tools::run_player(sc, o);
+    const tools::SimRunResult r = tools::run_sim(sc, o);
     ASSERT_TRUE(r.ran) << "seed " << seed << ": " << to_text(r.diagnostics);
     own += r.own_goals();
     const double t = r.first_goal_time();
@@ -39,13 +38,11 @@ TEST(Acceptance, TwentySeededRandomStartsScoreAtLeastEighteenWithNoOwnGoals) {
                   r.falls);
     report += line;
   }
-  std::sort(times.begin(), times.end());
-  std::sort(cpu.begin(), cpu.end());
   std::printf("%s%d/%d scored, %d own goals, median time to goal %.1f s\n", report.c_str(), scored, kStarts, own,
-              times.empty() ? -1.0 : times[times.size() / 2]);
-  if (!cpu.empty())
-    std::printf("sense-think-act CPU per camera cycle: median %.0f us, max %.0f us (reported, not asserted)\n",
-                cpu[cpu.size() / 2], cpu.back());
+              times.empty() ? -1.0 : tools::spread_of(times).median);
+  if (const tools::Spread c = tools::spread_of(cpu); c.n > 0)
+    std::printf("sense-think-act CPU per camera cycle: median %.0f us, max %.0f us (reported, not asserted)\n", c.median,
+                c.max);
   EXPECT_GE(scored, 18) << report;
   EXPECT_EQ(own, 0) << report;
 }

@@ -13,8 +13,8 @@ platform::Scenario example_scenario(const std::string& path) {
   return s.ok() ? *s.value : platform::Scenario{};
 }
 
-tools::PlayerRunOptions with(const std::string& folder, const std::string& root) {
-  tools::PlayerRunOptions o;
+tools::SimRunOptions with(const std::string& folder, const std::string& root) {
+  tools::SimRunOptions o;
   o.behaviors = {tools::default_behaviors_dir(), kExamples + "/" + folder};
   o.root = root;
   return o;

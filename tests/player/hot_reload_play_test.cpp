@@ -75,7 +75,7 @@ struct HotReloadDuringPlay : ::testing::Test {
     sc = load_test_scenario("turn_at_35");
     sc.duration = 20;
 
-    tools::PlayerRunOptions o;
+    tools::SimRunOptions o;
     o.behaviors = {behaviors.path()};
     o.on_cycle = [this](Engine& engine, BehaviorLibrary& library, double t) {
       cycles.push_back(engine.cycles());

@@ -153,7 +153,7 @@ KickChoice first_kick(const PlayerRun& run) {
 TEST(PaperExperiments, NetToTheRightGivesALateralKickWithTheRightLeg) {
   // The paper's Player kicks at once; ours first walks round the ball to face a net up to
   // orbit_up_to_deg off. With that set to 0 (as a parent would modulate it), the paper's choice.
-  tools::PlayerRunOptions options;
+  tools::SimRunOptions options;
   options.on_cycle = [](Engine& engine, BehaviorLibrary&, double) {
     Component* player = engine.find("Player");
     player->set_input(player->input_index("orbit_up_to_deg"), 0);

@@ -19,7 +19,7 @@
 #include "platform/sim/scenario.hpp"
 #include "platform/sim/sim_robot.hpp"
 #include "tests/support/temp_dir.hpp"
-#include "tools/runner/player_run.hpp"
+#include "tools/runner/sim_run.hpp"
 
 namespace activa::test {
 
@@ -43,7 +43,7 @@ struct LogEvent {
 };
 
 struct PlayerRun {
-  tools::PlayerRunResult result;
+  tools::SimRunResult result;
   std::vector<Sample> trace;
   std::vector<LogEvent> log;
 
@@ -105,7 +105,7 @@ inline std::string formatted_output(Engine& e, const char* component, const char
 }
 
 // Runs the player (options as given, plus the trace and a log in a temp folder).
-inline PlayerRun run_traced(const platform::Scenario& scenario, tools::PlayerRunOptions options = {},
+inline PlayerRun run_traced(const platform::Scenario& scenario, tools::SimRunOptions options = {},
                             const std::string& log_dir = {}) {
   PlayerRun run;
   // Not a TempDir: the test may hold one (named after the test) for its behaviour files.
@@ -135,7 +135,7 @@ inline PlayerRun run_traced(const platform::Scenario& scenario, tools::PlayerRun
     run.trace.push_back(s);
     if (user) user(engine, library, t);
   };
-  run.result = tools::run_player(scenario, options);
+  run.result = tools::run_sim(scenario, options);
   EXPECT_TRUE(run.result.ran) << to_text(run.result.diagnostics);
   std::ifstream in(options.run.log_path);
   std::string line;

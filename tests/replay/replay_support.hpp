@@ -1,6 +1,6 @@
 // Shared by the replay tests: where the nao-2009 dataset is (it stays in the shared folder and is
-// never copied into the repository), its index and labels, and a harness that runs the registered
-// Perception component through an Engine on a ReplayRobot -- the path `activa perceive` takes.
+// never copied into the repository), its index and labels, and the replay run `activa perceive`
+// takes (tools/runner/replay_run.hpp), answering detections.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -15,12 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/core/engine.hpp"
-#include "platform/replay/replay_robot.hpp"
-#include "primitives/perception_observer.hpp"
-#include "tests/support/nao2009_dataset.hpp"
-#include "primitives/perception_settings.hpp"
 #include "primitives/vision/vision.hpp"
+#include "tests/support/nao2009_dataset.hpp"
+#include "tools/runner/replay_run.hpp"
 
 namespace activa::replay_test {
 
@@ -35,60 +32,37 @@ using test::read_index;
 using test::read_labels;
 using test::read_tsv;
 
-// Perception, as registered, in an Engine on a ReplayRobot; one engine cycle per frame.
+// The replay run `activa perceive` takes, answering a frame's detections.
 class PerceptionOnReplay {
  public:
   PerceptionOnReplay(std::vector<std::string> files, int width, int height, const std::string& calibration,
                      const char* stimulus = "everything")
-      : robot_(options(std::move(files), width, height)), engine_(clock_) {
-    engine_.add_registered();
-    settings_.calibration = calibration;
-    observer_.on_frame = [this](const platform::Frame&, const perception::Vision& v) {
-      processed_ = true;
-      last_ = v.detections();
-    };
-    engine_.provide<platform::Robot>(&robot_);
-    engine_.provide(&settings_);
-    engine_.provide(&observer_);
-    engine_.on_error([this](const Component&, const char* what) { errors_.push_back(what); });
-    perception_ = engine_.find("Perception");
-    perception_->set_input(perception_->input_index("camera"), 1);  // top: the camera of the log
-    const std::array<std::string, 4> choices{"ball", "goals", "any_ball", "everything"};
-    for (int i = 0; i < 4; ++i)
-      if (choices[static_cast<std::size_t>(i)] == stimulus) perception_->set_input(perception_->input_index("stimulus"), i);
-    engine_.activate(*perception_);
+      : run_(options(std::move(files), width, height, calibration, stimulus)) {
+    run_.on_frame([this](const platform::Frame&, const perception::Vision& v) { last_ = v.detections(); });
   }
 
   // The next frame's detections, or nullopt (robot().error() says why) for a bad file.
   std::optional<perception::Detections> next() {
-    if (!robot_.advance()) return std::nullopt;
-    clock_.set(seconds_to_nanos(robot_.time()));
-    processed_ = false;
-    engine_.cycle();
-    if (!processed_) return std::nullopt;
+    if (run_.next() != tools::ReplayRun::Outcome::Processed) return std::nullopt;
     return last_;
   }
-  double output(const char* name) const { return perception_->output(perception_->output_index(name)); }
-  platform::ReplayRobot& robot() { return robot_; }
-  const std::vector<std::string>& errors() const { return errors_; }
+  double output(const char* name) const { return run_.output(name); }
+  platform::ReplayRobot& robot() { return run_.robot(); }
+  const std::vector<std::string>& errors() const { return run_.errors(); }
 
  private:
-  static platform::ReplayOptions options(std::vector<std::string> files, int w, int h) {
-    platform::ReplayOptions o;
-    o.files = std::move(files);
-    o.width = w;
-    o.height = h;
+  static tools::ReplayRunOptions options(std::vector<std::string> files, int w, int h, const std::string& calibration,
+                                         const char* stimulus) {
+    tools::ReplayRunOptions o;
+    o.frames.files = std::move(files);
+    o.frames.width = w;
+    o.frames.height = h;  // the camera: top, the camera of the log
+    o.calibration = calibration;
+    o.stimulus = stimulus;
     return o;
   }
-  platform::ReplayRobot robot_;
-  SimClock clock_;
-  Engine engine_;
-  perception::PerceptionSettings settings_;
-  perception::PerceptionObserver observer_;
-  Component* perception_ = nullptr;
+  tools::ReplayRun run_;
   perception::Detections last_;
-  bool processed_ = false;
-  std::vector<std::string> errors_;
 };
 
 // build/activa next to this test binary (build/tests/activa_replay_tests), for end-to-end CLI

@@ -1,0 +1,59 @@
+#include "tools/runner/engine_host.hpp"
+
+#include <ctime>
+
+#include "engine/language/behavior_library.hpp"
+#include "platform/robot.hpp"
+
+namespace activa::tools {
+namespace {
+
+Nanos thread_cpu_nanos() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<Nanos>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+}  // namespace
+
+EngineHost::EngineHost(EngineOptions options) : engine_(clock_, options) { engine_.add_registered(); }
+
+EngineHost::~EngineHost() { stop(); }
+
+Diagnostics EngineHost::load_behaviors(std::vector<std::string> paths) {
+  library_ = std::make_unique<BehaviorLibrary>(engine_, std::move(paths));
+  return library_->load();
+}
+
+void EngineHost::watch_behaviors(std::function<void(const Diagnostics&, bool)> report) {
+  if (library_) library_->watch(std::move(report));
+}
+
+void EngineHost::attach(platform::Robot& robot) { engine_.provide<platform::Robot>(&robot); }
+
+void EngineHost::start(Component& c, Nanos now) {
+  clock_.set(now);
+  engine_.prepare();
+  engine_.activate(c);
+  started_.push_back(&c);
+}
+
+void EngineHost::stop() {
+  for (; !started_.empty(); started_.pop_back()) engine_.release(*started_.back());
+}
+
+void EngineHost::cycle(Nanos now) {
+  clock_.set(now);
+  if (library_) library_->apply_pending();  // at the cycle boundary
+  const Nanos t0 = thread_cpu_nanos();
+  engine_.cycle();
+  last_cpu_ = thread_cpu_nanos() - t0;
+  for (const auto& hook : hooks_) hook(*this);
+}
+
+const Snapshot& EngineHost::snapshot() {
+  engine_.snapshot(snapshot_);
+  return snapshot_;
+}
+
+}  // namespace activa::tools
