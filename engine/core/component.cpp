@@ -7,9 +7,15 @@
 
 namespace activa {
 
-namespace {
-Nanos period_of(double hz) { return hz > 0.0 ? seconds_to_nanos(1.0 / hz) : 0; }
+Nanos rate_period(double hz) {
+  if (hz <= 0.0) return 0;
+  if (!(hz >= kMinRateHz && hz <= kMaxRateHz))  // NaN too: 1/hz in nanoseconds would overflow
+    throw std::invalid_argument("rate " + std::to_string(hz) + " Hz is outside [" + std::to_string(kMinRateHz) + ", " +
+                                std::to_string(kMaxRateHz) + "]");
+  return seconds_to_nanos(1.0 / hz);
+}
 
+namespace {
 int index_of(const std::vector<PortSpec>& ports, std::string_view name) {
   for (std::size_t i = 0; i < ports.size(); ++i)
     if (ports[i].name == name) return static_cast<int>(i);
@@ -33,7 +39,7 @@ Component& ChildRef::component() const {
 }
 
 Component::Component(std::string name, double rate_hz)
-    : name_(std::move(name)), default_rate_hz_(rate_hz), rate_hz_(rate_hz), period_(period_of(rate_hz)) {}
+    : name_(std::move(name)), default_rate_hz_(rate_hz), rate_hz_(rate_hz), period_(rate_period(rate_hz)) {}
 
 Component::~Component() = default;
 
@@ -77,7 +83,7 @@ void Component::set_default_rate(double hz) {
   default_rate_hz_ = hz;
   if (!overridden) {
     rate_hz_ = hz;
-    period_ = period_of(hz);
+    period_ = rate_period(hz);
   }
 }
 

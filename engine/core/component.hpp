@@ -28,6 +28,14 @@ namespace activa {
 class Component;
 class Engine;
 
+// The rates a component may run at: a period between 100 us and 1000 s keeps every schedule
+// sum far from int64 nanosecond overflow. 0 means "every cycle" (or, to set_rate, "own rate").
+inline constexpr double kMinRateHz = 0.001;
+inline constexpr double kMaxRateHz = 10000;
+// The period of a rate; hz <= 0 gives 0. Throws std::invalid_argument for NaN and for positive
+// rates outside [kMinRateHz, kMaxRateHz].
+Nanos rate_period(double hz);
+
 // How a holder relates to a child it activates, which fixes the order within a cycle (the
 // paper's three-part step): a Provider steps before its holder, which reads its outputs; a
 // Modulated child steps after every holder that modulates it, so it sees this cycle's values.

@@ -73,8 +73,10 @@ void Engine::wire() {
 }
 
 void Engine::set_rate(Component& c, double hz) {
-  c.rate_hz_ = hz > 0 ? hz : c.default_rate_hz_;
-  c.period_ = c.rate_hz_ > 0 ? seconds_to_nanos(1.0 / c.rate_hz_) : 0;
+  const double rate = hz > 0 || hz != hz ? hz : c.default_rate_hz_;  // NaN is rejected, not a reset
+  const Nanos period = rate_period(rate);  // throws before changing anything
+  c.rate_hz_ = rate;
+  c.period_ = period;
 }
 
 Context Engine::context_for(const Component& c, Nanos now) const {

@@ -67,17 +67,23 @@ void check_cycles(const std::vector<BehaviorDef>& defs, Diagnostics& d) {
 }
 
 void check_reachable(const BehaviorDef& b, Diagnostics& d) {
-  const int init = b.state_index(b.initial);
+  std::map<std::string, int> index;  // not BehaviorDef::state_index per transition: quadratic
+  for (std::size_t i = 0; i < b.states.size(); ++i) index.emplace(b.states[i].name, static_cast<int>(i));
+  auto state_index = [&](const std::string& n) {
+    auto it = index.find(n);
+    return it == index.end() ? -1 : it->second;
+  };
+  const int init = state_index(b.initial);
   if (init < 0) return;
   std::set<int> seen{init};
   std::vector<int> todo{init};
   for (const auto& t : b.any)
-    if (const int i = b.state_index(t.to); i >= 0 && seen.insert(i).second) todo.push_back(i);
+    if (const int i = state_index(t.to); i >= 0 && seen.insert(i).second) todo.push_back(i);
   while (!todo.empty()) {
     const int s = todo.back();
     todo.pop_back();
     for (const auto& t : b.states[static_cast<std::size_t>(s)].transitions)
-      if (const int i = b.state_index(t.to); i >= 0 && seen.insert(i).second) todo.push_back(i);
+      if (const int i = state_index(t.to); i >= 0 && seen.insert(i).second) todo.push_back(i);
   }
   for (std::size_t i = 0; i < b.states.size(); ++i)
     if (!seen.count(static_cast<int>(i)))
@@ -114,7 +120,62 @@ ParsedFile parse_file(const SourceFile& f, bool schema) {
   return out;
 }
 
-CheckedSet check_parsed(const std::vector<const ParsedFile*>& files, const Catalogue& base) {
+namespace {
+
+// What a compile could have seen of a component: its ports and the children it may activate.
+void add_interface(std::string& s, const ComponentInfo* c) {
+  if (!c) {
+    s += "-\n";
+    return;
+  }
+  auto ports = [&s](const std::vector<PortSpec>& ps) {
+    for (const auto& p : ps) {
+      s += p.name + ' ' + std::string(p.type_name()) + ' ' + std::to_string(p.min) + ' ' + std::to_string(p.max) + ' ' +
+           std::to_string(p.def);
+      for (const auto& c : p.choices) s += ' ' + c;
+      s += ';';
+    }
+    s += '|';
+  };
+  ports(c->inputs);
+  ports(c->outputs);
+  for (const auto& k : c->children) s += k + ',';
+  s += '\n';
+}
+
+std::size_t dependencies_hash(const std::set<std::string>& names, const Catalogue& cat) {
+  std::string s;
+  for (const auto& n : names) {
+    s += n + '=';
+    add_interface(s, cat.find(n));
+  }
+  return std::hash<std::string>{}(s);
+}
+
+std::shared_ptr<FsmProgram> compile_cached(const ParsedFile& f, const BehaviorDef& b, const Catalogue& cat,
+                                           Diagnostics& d, CompileCache* cache) {
+  if (cache) {
+    auto it = cache->by_path.find(f.path);
+    if (it != cache->by_path.end() && it->second.text_hash == f.hash &&
+        it->second.dependencies_hash == dependencies_hash(it->second.program->looked_up, cat)) {
+      ++cache->reused;
+      return it->second.program;
+    }
+  }
+  auto p = compile_behavior(b, cat, d);
+  if (cache) {
+    ++cache->compiled;
+    if (p)
+      cache->by_path[f.path] = {f.hash, dependencies_hash(p->looked_up, cat), p};
+    else
+      cache->by_path.erase(f.path);
+  }
+  return p;
+}
+
+}  // namespace
+
+CheckedSet check_parsed(const std::vector<const ParsedFile*>& files, const Catalogue& base, CompileCache* cache) {
   CheckedSet out;
   Diagnostics& d = out.diagnostics;
   for (const ParsedFile* f : files) {
@@ -127,12 +188,19 @@ CheckedSet check_parsed(const std::vector<const ParsedFile*>& files, const Catal
   for (const auto& b : out.defs)
     if (!b.component.empty()) cat.add_behavior(b);
   bool compiled = true;
-  for (const auto& b : out.defs) {
+  if (cache) cache->compiled = cache->reused = 0;
+  for (std::size_t i = 0; i < out.defs.size(); ++i) {
+    const BehaviorDef& b = out.defs[i];
     check_reachable(b, d);
-    auto p = b.component.empty() ? nullptr : compile_behavior(b, cat, d);
+    auto p = b.component.empty() ? nullptr : compile_cached(*files[i], b, cat, d, cache);
     compiled = compiled && p;
     out.programs.push_back(std::move(p));
   }
+  if (cache)  // files gone from the set
+    for (auto it = cache->by_path.begin(); it != cache->by_path.end();)
+      it = std::any_of(files.begin(), files.end(), [&](const ParsedFile* f) { return f->path == it->first; })
+               ? std::next(it)
+               : cache->by_path.erase(it);
   sort_diagnostics(d);
   if (!compiled || has_errors(d)) out.programs.assign(out.programs.size(), nullptr);
   return out;

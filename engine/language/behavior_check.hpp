@@ -44,8 +44,24 @@ CheckedSet check_behaviors(const std::vector<SourceFile>& files, const Catalogue
 inline CheckedSet check_behaviors(const std::vector<SourceFile>& files) {
   return check_behaviors(files, Catalogue::registered());
 }
-// The set checks and compilation over files parsed already.
-CheckedSet check_parsed(const std::vector<const ParsedFile*>& files, const Catalogue& base);
+// Programs compiled by earlier checks, by path. A file is compiled again only if its text or
+// what its compile looked up in the catalogue (the interfaces of the components it names and
+// can see) changed, so a reload recompiles only the files an edit touched, and those that
+// depend on them.
+struct CompileCache {
+  struct Entry {
+    std::size_t text_hash = 0;
+    std::size_t dependencies_hash = 0;
+    std::shared_ptr<FsmProgram> program;
+  };
+  std::map<std::string, Entry> by_path;
+  std::size_t compiled = 0, reused = 0;  // by the last check, for tests and statistics
+};
+
+// The set checks and compilation over files parsed already; with a cache, unchanged files
+// keep their compiled programs (the same objects).
+CheckedSet check_parsed(const std::vector<const ParsedFile*>& files, const Catalogue& base,
+                        CompileCache* cache = nullptr);
 
 // Files given as paths or folders (every *.yaml inside), read from disk.
 std::vector<SourceFile> read_behavior_files(const std::vector<std::string>& paths, Diagnostics& diags);

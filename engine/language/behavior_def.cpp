@@ -2,9 +2,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <set>
+#include <sstream>
+
+#include "engine/language/limits.hpp"
 
 namespace activa {
 
@@ -54,6 +58,10 @@ class Parser {
     }
     std::map<std::string, int> seen;
     for (const auto& kv : map) {
+      if (!kv.first.IsScalar()) {  // Scalar() of a list is "": it would become a state named ''
+        error(kv.first, std::string("a key in ") + what + " must be a name, not a list or a mapping");
+        continue;
+      }
       const std::string key = kv.first.Scalar();
       if (auto it = seen.find(key); it != seen.end()) {
         error(kv.first, "duplicate key '" + key + "' (first at line " + std::to_string(it->second) + ")");
@@ -84,6 +92,20 @@ class Parser {
   }
 
   static bool plain(const YAML::Node& n) { return n.Tag() == "?"; }
+
+  static std::string number_text_of(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  }
+
+  // A rate the engine can schedule: its period in nanoseconds must not overflow.
+  bool rate_ok(const YAML::Node& n, const char* what, double hz) {
+    if (hz >= limits::kMinRateHz && hz <= limits::kMaxRateHz) return true;
+    error(n, std::string(what) + " must be between " + number_text_of(limits::kMinRateHz) + " and " +
+                 number_text_of(limits::kMaxRateHz) + " Hz");
+    return false;
+  }
 
   static bool number_text(const std::string& s, double& v) {
     if (s.empty()) return false;
@@ -154,7 +176,11 @@ class Parser {
         } else {
           for (const auto& c : v) {
             std::string s;
-            if (string_of(c, "an enum value", s)) p.choices.push_back(s);
+            if (!string_of(c, "an enum value", s)) continue;
+            if (std::find(p.choices.begin(), p.choices.end(), s) != p.choices.end())
+              error(c, "duplicate enum value '" + s + "'");
+            else
+              p.choices.push_back(s);
           }
         }
       } else if (is_param && (k == "min" || k == "max")) {
@@ -212,7 +238,8 @@ class Parser {
         has_when = string_of(v, "when", t.when);
         t.when_mark = text_mark(v);
       } else if (k == "for") {
-        if (number_of(v, "for", t.hold) && t.hold < 0) error(v, "for: must not be negative");
+        if (number_of(v, "for", t.hold) && (t.hold < 0 || t.hold > limits::kMaxHoldSeconds))
+          error(v, "for: must be between 0 and " + number_text_of(limits::kMaxHoldSeconds) + " seconds");
       } else {
         error(kn, "unknown key '" + k + "' in a transition (expected to, when, for)");
       }
@@ -241,8 +268,7 @@ class Parser {
       if (k == "$rate_hz") {
         double hz = 0;
         if (number_of(v, "$rate_hz", hz)) {
-          if (hz <= 0) error(v, "$rate_hz must be positive");
-          a.rate_hz = hz;
+          if (rate_ok(v, "$rate_hz", hz)) a.rate_hz = hz;
         }
       } else if (k == "$restart") {
         bool_of(v, "$restart", a.restart);
@@ -252,6 +278,8 @@ class Parser {
           if (r != "provider" && r != "modulated") error(v, "$role must be provider or modulated");
           a.role = r;
         }
+      } else if (!k.empty() && k[0] == '$') {
+        error(kn, "unknown key '" + k + "' in an activation entry (expected $rate_hz, $restart, $role or an input)");
       } else {
         a.modulations.emplace_back(k, value_of(v));
         a.modulation_marks[k] = mark(kn);
@@ -305,7 +333,7 @@ class Parser {
         has_component = name_of(v, "component", b.component);
         b.component_mark = mark(v);
       } else if (k == "rate_hz") {
-        if (number_of(v, "rate_hz", b.rate_hz) && b.rate_hz <= 0) error(v, "rate_hz must be positive");
+        if (number_of(v, "rate_hz", b.rate_hz) && !rate_ok(v, "rate_hz", b.rate_hz)) b.rate_hz = 10;
       } else if (k == "params") {
         each(v, "params", [&](const std::string& name, const YAML::Node& pk, const YAML::Node& pv) {
           b.params.push_back({port(name, pv, true, nullptr, nullptr), mark(pk)});

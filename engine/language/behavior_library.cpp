@@ -1,5 +1,6 @@
 #include "engine/language/behavior_library.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 
@@ -40,6 +41,15 @@ FsmComponent* BehaviorLibrary::find(const std::string& component) const {
 
 Diagnostics BehaviorLibrary::stage(bool initial) {
   std::lock_guard<std::mutex> one_at_a_time(reload_mutex_);
+  try {
+    return stage_checked(initial);
+  } catch (const std::exception& e) {  // a bug, never a file's fault: report it, keep what runs
+    const std::string where = paths_.empty() ? std::string("behaviours") : paths_.front();
+    return {error_at({where, 0, 0}, std::string("internal error while loading behaviours: ") + e.what())};
+  }
+}
+
+Diagnostics BehaviorLibrary::stage_checked(bool initial) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     retired_.clear();  // programs swapped out earlier: their Lua states close here, off the loop
@@ -56,12 +66,23 @@ Diagnostics BehaviorLibrary::stage(bool initial) {
     parsed.push_back(&it->second);
   }
   for (auto it = parsed_.begin(); it != parsed_.end();) it = content.count(it->first) ? std::next(it) : parsed_.erase(it);
-  CheckedSet set = check_parsed(parsed, base_);
+  CheckedSet set = check_parsed(parsed, base_, &compiled_);
   diags.insert(diags.end(), set.diagnostics.begin(), set.diagnostics.end());
+  // A component in the engine cannot be taken out of it: a file deleted (or renamed to define
+  // another component) would leave its machine running while the reload said it was gone.
+  std::map<std::string, std::string> defined;
+  for (const auto& b : set.defs)
+    if (!b.component.empty()) defined.emplace(b.component, b.file);
+  for (const auto& [component, file] : defined_)
+    if (!defined.count(component))
+      diags.push_back(error_at({file, 0, 0}, "no file defines the component '" + component +
+                                                 "' any more, but it is in the running engine and cannot be "
+                                                 "removed from it: restore its file (or restart)"));
   sort_diagnostics(diags);
   if (has_errors(diags)) return diags;  // the running version stays
 
   auto staged = std::make_unique<Staged>();
+  for (auto& p : set.programs) FsmComponent probe(p);  // declaring its ports must not throw at apply
   {
     std::lock_guard<std::mutex> lock(mutex_);
     for (auto& p : set.programs)
@@ -70,6 +91,7 @@ Diagnostics BehaviorLibrary::stage(bool initial) {
   staged->programs = std::move(set.programs);
   staged->content = content;
   content_ = std::move(content);
+  defined_ = std::move(defined);
   std::lock_guard<std::mutex> lock(mutex_);
   staged_ = std::move(staged);
   return diags;
@@ -108,8 +130,26 @@ Diagnostics BehaviorLibrary::load() {
 
 Diagnostics BehaviorLibrary::reload() { return stage(false); }
 
-bool BehaviorLibrary::wait_and_reload(int timeout_ms, Diagnostics* diags, int debounce_ms) {
-  if (files_->wait(timeout_ms, debounce_ms).empty()) return false;
+std::set<std::string> BehaviorLibrary::wait_for_saves(int timeout_ms, int debounce_ms, int missing_grace_ms) {
+  std::set<std::string> changed = files_->wait(timeout_ms, debounce_ms);
+  auto missing = [&] {
+    std::error_code ec;
+    return std::any_of(changed.begin(), changed.end(), [&](const std::string& p) { return !fs::exists(p, ec); });
+  };
+  const Nanos give_up = monotonic_nanos() + static_cast<Nanos>(missing_grace_ms) * 1000000;
+  while (!changed.empty() && missing() && !stop_) {
+    const Nanos left = give_up - monotonic_nanos();
+    if (left <= 0) break;  // deleted for good: the reload says so
+    waiting_for_missing_ = true;
+    const std::set<std::string> more = files_->wait(static_cast<int>(std::min<Nanos>(left / 1000000 + 1, 200)), debounce_ms);
+    changed.insert(more.begin(), more.end());
+  }
+  waiting_for_missing_ = false;
+  return changed;
+}
+
+bool BehaviorLibrary::wait_and_reload(int timeout_ms, Diagnostics* diags, int debounce_ms, int missing_grace_ms) {
+  if (wait_for_saves(timeout_ms, debounce_ms, missing_grace_ms).empty()) return false;
   Diagnostics d = reload();
   if (diags) *diags = std::move(d);
   return true;
@@ -118,7 +158,7 @@ bool BehaviorLibrary::wait_and_reload(int timeout_ms, Diagnostics* diags, int de
 void BehaviorLibrary::watch(std::function<void(const Diagnostics&, bool)> report) {
   watcher_ = std::thread([this, report = std::move(report)] {
     while (!stop_) {
-      if (files_->wait(200, 100).empty()) continue;
+      if (wait_for_saves(200, 100, kMissingFileGraceMs).empty()) continue;
       const Diagnostics d = reload();
       if (report) report(d, !has_errors(d));
     }

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -40,7 +41,13 @@ class BehaviorLibrary {
   bool apply_pending();
 
   // Waits (inotify) up to timeout_ms for saved files, then reloads. True if files changed.
-  bool wait_and_reload(int timeout_ms, Diagnostics* diags = nullptr, int debounce_ms = 100);
+  // A changed file that is missing when the burst of events ends is waited for up to
+  // missing_grace_ms more: an editor saving by rename may take that long to write it again.
+  bool wait_and_reload(int timeout_ms, Diagnostics* diags = nullptr, int debounce_ms = 100,
+                       int missing_grace_ms = kMissingFileGraceMs);
+  static constexpr int kMissingFileGraceMs = 2000;
+  // True while a wait holds back a reload for a file that went missing.
+  bool waiting_for_missing_file() const { return waiting_for_missing_.load(); }
 
   // Runs wait_and_reload in a thread until destruction; `report` gets each reload's result.
   void watch(std::function<void(const Diagnostics&, bool applied_later)> report);
@@ -56,19 +63,24 @@ class BehaviorLibrary {
     std::map<std::string, std::size_t> content;         // path -> hash of what was checked
   };
   Diagnostics stage(bool initial);
+  Diagnostics stage_checked(bool initial);
   bool apply(Staged& s);
+  std::set<std::string> wait_for_saves(int timeout_ms, int debounce_ms, int missing_grace_ms);
 
   Engine& engine_;
   std::vector<std::string> paths_;
   Catalogue base_;  // the engine's C++ components, read once on the loop thread
   std::map<std::string, std::size_t> content_;  // what runs (or is staged)
   std::map<std::string, ParsedFile> parsed_;     // by path: reused while the text is the same
+  CompileCache compiled_;                         // programs reused while nothing they read changed
+  std::map<std::string, std::string> defined_;    // component -> the file of what runs (or is staged)
   std::mutex mutex_;
   std::unique_ptr<Staged> staged_;
   std::vector<std::shared_ptr<FsmProgram>> retired_;  // closed off the loop, by the next reload
   std::map<std::string, FsmComponent*> components_;
   std::atomic<std::uint64_t> generation_{0};
   std::atomic<bool> stop_{false};
+  std::atomic<bool> waiting_for_missing_{false};
   std::unique_ptr<FileWatcher> files_;  // watching from construction, so no save is missed
   std::thread watcher_;
   std::mutex reload_mutex_;  // one reload at a time

@@ -65,7 +65,7 @@ void FsmComponent::bind_state(const Context& ctx) {
   const FsmProgram& p = *program_;
   if (!p.reads_state && !p.reads_state_time) return;
   lua_State* L = p.lua->state();
-  lua_rawgeti(L, LUA_REGISTRYINDEX, p.lua->env_ref());
+  lua_rawgeti(L, LUA_REGISTRYINDEX, p.lua->bound_ref());
   if (p.reads_state) {
     lua_rawgeti(L, LUA_REGISTRYINDEX, p.state_key_ref);
     lua_rawgeti(L, LUA_REGISTRYINDEX, p.state_name_refs[static_cast<std::size_t>(state_)]);
@@ -80,7 +80,9 @@ void FsmComponent::bind_state(const Context& ctx) {
 }
 
 namespace {
-void push_port(lua_State* L, const PortSpec& spec, double v) {
+// Allocates nothing (see FsmProgram::Binding): an enum is one of its pre-made strings, and a
+// value outside the choices is false, never nil (nil would remove the key from the table).
+void push_port(lua_State* L, const PortSpec& spec, double v, const std::vector<int>& choice_refs) {
   switch (spec.type) {
     case PortType::Number:
       lua_pushnumber(L, v);
@@ -90,10 +92,10 @@ void push_port(lua_State* L, const PortSpec& spec, double v) {
       break;
     case PortType::Enum: {
       const auto i = static_cast<std::size_t>(v);
-      if (i < spec.choices.size())
-        lua_pushlstring(L, spec.choices[i].data(), spec.choices[i].size());
+      if (v >= 0 && i < choice_refs.size())
+        lua_rawgeti(L, LUA_REGISTRYINDEX, choice_refs[i]);
       else
-        lua_pushnil(L);
+        lua_pushboolean(L, 0);
       break;
     }
   }
@@ -108,7 +110,7 @@ void FsmComponent::bind(const Context& ctx) {
   for (const auto& b : p.bindings) {
     lua_rawgeti(L, LUA_REGISTRYINDEX, b.table_ref);
     lua_rawgeti(L, LUA_REGISTRYINDEX, b.key_ref);
-    push_port(L, b.target->outputs()[static_cast<std::size_t>(b.index)], b.target->output(b.index));
+    push_port(L, b.target->outputs()[static_cast<std::size_t>(b.index)], b.target->output(b.index), b.choice_refs);
     lua_rawset(L, -3);
     lua_pop(L, 1);
   }
@@ -117,7 +119,7 @@ void FsmComponent::bind(const Context& ctx) {
     for (std::size_t i = 0; i < p.param_key_refs.size(); ++i) {
       if (!p.reads_param[i]) continue;
       lua_rawgeti(L, LUA_REGISTRYINDEX, p.param_key_refs[i]);
-      push_port(L, inputs()[i], input(static_cast<int>(i)));
+      push_port(L, inputs()[i], input(static_cast<int>(i)), p.param_choice_refs[i]);
       lua_rawset(L, -3);
     }
     lua_pop(L, 1);

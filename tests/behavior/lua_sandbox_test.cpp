@@ -64,7 +64,7 @@ TEST(LuaSandbox, RunawayExpressionIsStoppedEveryTime) {
 
 TEST(LuaSandbox, MemoryBombIsStopped) {
   LuaSandbox lua;
-  const std::string r = run(lua, "#string.rep('x', 1e9)");
+  const std::string r = run(lua, "(function() local s = string.rep('x', 2^20) for i = 1, 12 do s = s .. s end return #s end)()");
   EXPECT_NE(r.find("not enough memory"), std::string::npos) << r;
   const std::string r2 = run(lua, "(function() local t = {} for i = 1, 1e8 do t[i] = i end return #t end)()");
   EXPECT_EQ(r2.rfind("error:", 0), 0u) << r2;

@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <cctype>
 #include <set>
+#include <unordered_map>
 
 #include "engine/core/engine.hpp"
+#include "engine/language/internal/lua_library.hpp"
 #include "engine/language/internal/lua_references.hpp"
+#include "engine/language/limits.hpp"
 
 namespace activa {
 
@@ -30,18 +33,19 @@ bool is_identifier(const std::string& s) {
   return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
-SourceMark at_offset(const SourceMark& m, const std::string& text, std::size_t offset) {
-  SourceMark r = m;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      r.line++;
-      r.col = 1;
-    } else {
-      r.col++;
-    }
+// Where a reference found in `text` (which starts at `m`) is in the file.
+SourceMark at_reference(const SourceMark& m, const LuaReference& r) {
+  SourceMark at = m;
+  if (r.line == 0) {
+    at.col += static_cast<int>(r.column);
+  } else {
+    at.line += static_cast<int>(r.line);
+    at.col = static_cast<int>(r.column) + 1;
   }
-  return r;
+  return at;
 }
+
+std::string bytes(std::size_t n) { return std::to_string(n) + " bytes"; }
 
 class Compiler {
  public:
@@ -62,24 +66,44 @@ class Compiler {
     for (const auto& o : def_.outputs) p.outputs.push_back(o.spec);
     p.outputs.push_back(state_output_spec(def_));
     p.outputs.push_back(state_time_output_spec());
+    load_started_ = p.lua->limits().clock();
 
-    if (!def_.lua.empty()) {
+    if (def_.states.size() > limits::kMaxStatesPerMachine) {
+      d_.push_back(error_at(def_.states[limits::kMaxStatesPerMachine].mark,
+                            "more than " + std::to_string(limits::kMaxStatesPerMachine) +
+                                " states in one state machine (the limit): split it into components"));
+      return nullptr;
+    }
+    for (std::size_t i = 0; i < def_.states.size(); ++i) state_indices_.emplace(def_.states[i].name, static_cast<int>(i));
+    for (const auto& o : def_.outputs)
+      if (o.spec.name == "state" || o.spec.name == "state_time")
+        d_.push_back(error_at(o.mark, "output '" + o.spec.name +
+                                          "' is reserved: every state machine has the outputs state and state_time"));
+
+    bool lua_ran = false;
+    if (def_.lua.size() > limits::kMaxLuaBlockBytes) {
+      d_.push_back(error_at(def_.lua_mark, "the lua: block is " + bytes(def_.lua.size()) + " long; the limit is " +
+                                               bytes(limits::kMaxLuaBlockBytes)));
+    } else if (!def_.lua.empty()) {
       const std::string err = p.lua->run_chunk(def_.lua, def_.file, def_.lua_mark.line);
       if (!err.empty()) lua_error_at(def_.lua_mark, err, "in lua:");
+      lua_ran = err.empty();
     }
     collect_globals();
     // Helper functions may read state, state_time, params and outputs where no expression
     // shows it: bind all of those they name.
-    if (!def_.lua.empty()) {
+    if (lua_ran) {
       p.reads_state = p.reads_state_time = true;
       p.reads_param.assign(p.params.size(), true);
-      for (const auto& r : lua_references(def_.lua)) {
-        const ComponentInfo* c = r.field.empty() ? nullptr : cat_.find(r.name);
+      const std::vector<LuaReference> refs = lua_references(def_.lua);
+      check_shadowing(refs);
+      for (const auto& r : refs) {
+        const ComponentInfo* c = r.field.empty() ? nullptr : find(r.name);
         if (!c) continue;
         if (c->output(r.field))
           bind(r.name, r.field);
         else
-          d_.push_back(error_at(at_offset(def_.lua_mark, def_.lua, r.offset),
+          d_.push_back(error_at(at_reference(def_.lua_mark, r),
                                 r.name + " has no output '" + r.field + "' (outputs: " + join(c->outputs) + ")"));
       }
     }
@@ -87,10 +111,10 @@ class Compiler {
     std::vector<std::string> all_activated;
     for (const auto& s : def_.states)
       for (const auto& a : s.activate) all_activated.push_back(a.component);
-    const std::set<std::string> visible_anywhere = cat_.visible_from(all_activated);
+    const std::set<std::string> visible_anywhere = visible_from(all_activated);
 
     if (def_.states.empty()) d_.push_back(error_at(def_.component_mark, "a state machine needs at least one state"));
-    p.initial = def_.state_index(def_.initial);
+    p.initial = state_index(def_.initial);
     if (p.initial < 0 && !def_.initial.empty())
       d_.push_back(error_at(def_.initial_mark, "initial state '" + def_.initial + "' is not defined"));
 
@@ -101,7 +125,7 @@ class Compiler {
       std::vector<std::string> activated;
       std::set<std::string> seen;
       for (const auto& a : s.activate) activated.push_back(a.component);
-      const std::set<std::string> visible = cat_.visible_from(activated);
+      const std::set<std::string> visible = visible_from(activated);
       for (const auto& a : s.activate) {
         if (a.component == def_.component) {
           d_.push_back(error_at(a.mark, "state '" + s.name + "' activates its own component"));
@@ -114,6 +138,7 @@ class Compiler {
     }
     for (const auto& o : def_.outputs)  // an output without value: was reported by the parser
       p.output_exprs.push_back(o.expr.empty() ? FsmProgram::Expr{} : expression(o.expr, o.expr_mark, visible_anywhere, "outputs"));
+    if (count_errors() != errors_before) return nullptr;
     make_tables();
     return count_errors() == errors_before ? p_ : nullptr;
   }
@@ -147,6 +172,21 @@ class Compiler {
     for (const char* g : {"params", "state", "state_time"}) globals_.insert(g);
   }
 
+  // A global of the lua: block named like a component would hide that component from every
+  // expression of the file (and the checker could not see what they read).
+  void check_shadowing(const std::vector<LuaReference>& refs) {
+    for (const auto& g : globals_) {
+      if (!find(g)) continue;
+      SourceMark at = def_.lua_mark;
+      for (const auto& r : refs)
+        if (r.name == g) {
+          at = at_reference(def_.lua_mark, r);
+          break;
+        }
+      d_.push_back(error_at(at, "the lua: block defines '" + g + "', which is the name of a component: rename it"));
+    }
+  }
+
   FsmProgram::Expr expression(const std::string& text, const SourceMark& m, const std::set<std::string>& visible,
                               const std::string& where) {
     FsmProgram::Expr e;
@@ -156,14 +196,33 @@ class Compiler {
       d_.push_back(error_at(m, "empty expression in " + where));
       return e;
     }
+    if (text.size() > limits::kMaxExpressionBytes) {
+      d_.push_back(error_at(m, "expression in " + where + " is " + bytes(text.size()) + " long; the limit is " +
+                                   bytes(limits::kMaxExpressionBytes) + " (move the logic into a lua: helper function)"));
+      return e;
+    }
+    if (stopped_) return e;  // out of memory or of time: reported once
+    if (p_->lua->limits().clock() - load_started_ > limits::kWallTimePerLoad) {
+      d_.push_back(error_at(m, "compiling this file took longer than " +
+                                   std::to_string(limits::kWallTimePerLoad / 1000000) +
+                                   " ms (the limit): it is too large or too complex"));
+      stopped_ = true;
+      return e;
+    }
     std::string err;
     e.ref = p_->lua->compile_expression(text, def_.file, m.line, err);
     if (e.ref < 0) {
+      if (p_->lua->out_of_memory()) {
+        d_.push_back(error_at(m, "the file's Lua memory (" + bytes(p_->lua->limits().memory_bytes) +
+                                     ") is full at this expression: the file is too large, or its lua: block keeps too much"));
+        stopped_ = true;
+        return e;
+      }
       lua_error_at(m, err, where);
       return e;
     }
     for (const auto& r : lua_references(text)) {
-      const SourceMark at = at_offset(m, text, r.offset);
+      const SourceMark at = at_reference(m, r);
       if (r.name == "params") {
         if (r.field.empty()) {
           std::fill(p_->reads_param.begin(), p_->reads_param.end(), true);  // the whole table
@@ -179,7 +238,7 @@ class Compiler {
       p_->reads_state = p_->reads_state || r.name == "state";
       p_->reads_state_time = p_->reads_state_time || r.name == "state_time";
       if (globals_.count(r.name)) continue;
-      const ComponentInfo* c = cat_.find(r.name);
+      const ComponentInfo* c = find(r.name);
       if (!c) {
         d_.push_back(error_at(at, std::string(std::isupper(static_cast<unsigned char>(r.name[0])) ? "unknown component '"
                                                                                                    : "unknown name '") +
@@ -210,12 +269,30 @@ class Compiler {
     FsmProgram::Binding b;
     b.component = comp;
     b.output = out;
+    if (const ComponentInfo* c = find(comp))
+      if (const PortSpec* o = c->output(out)) b.choice_refs.assign(o->choices.size(), -1);
     p_->bindings.push_back(b);
+  }
+
+  // The catalogue, with every name looked up recorded (the program's dependencies).
+  const ComponentInfo* find(const std::string& name) {
+    p_->looked_up.insert(name);
+    return cat_.find(name);
+  }
+  std::set<std::string> visible_from(const std::vector<std::string>& activated) {
+    std::set<std::string> v = cat_.visible_from(activated);
+    p_->looked_up.insert(v.begin(), v.end());  // each of them was looked up for its children
+    return v;
+  }
+
+  int state_index(const std::string& name) const {
+    auto it = state_indices_.find(name);
+    return it == state_indices_.end() ? -1 : it->second;
   }
 
   FsmProgram::Transition transition(const TransitionDef& t, const std::set<std::string>& visible, const std::string& where) {
     FsmProgram::Transition out;
-    out.to = def_.state_index(t.to);
+    out.to = state_index(t.to);
     out.hold = t.hold;
     if (out.to < 0 && !t.to.empty())  // an empty target was reported by the parser
       d_.push_back(error_at(t.to_mark, "transition to undefined state '" + t.to + "'"));
@@ -228,7 +305,7 @@ class Compiler {
     out.component = a.component;
     out.rate_hz = a.rate_hz.value_or(0);
     out.restart = a.restart;
-    const ComponentInfo* c = cat_.find(a.component);
+    const ComponentInfo* c = find(a.component);
     if (!c) {
       d_.push_back(error_at(a.mark, "unknown component '" + a.component + "'"));
       return out;
@@ -265,7 +342,7 @@ class Compiler {
           const int choice = in->type == PortType::Enum ? in->choice_index(v.text) : -1;
           if (choice >= 0) {
             m.value = choice;
-          } else if (in->type == PortType::Enum && is_identifier(v.text) && !globals_.count(v.text) && !cat_.find(v.text)) {
+          } else if (in->type == PortType::Enum && is_identifier(v.text) && !globals_.count(v.text) && !find(v.text)) {
             d_.push_back(error_at(v.mark, "'" + v.text + "' is not one of " + target + "'s values (" + join_choices(*in) + ")"));
           } else {
             m.constant = false;
@@ -279,36 +356,87 @@ class Compiler {
     return out;
   }
 
-  // One Lua table per component read, and the params table, in the sandbox environment;
-  // field names pre-made as Lua strings so binding a value costs no hashing of C strings.
+  // One table per component read, behind a read-only view named after it, and the params
+  // table, with every key the engine will bind already in them; field names and enum choices
+  // pre-made as Lua strings, so binding allocates nothing and hashes no C strings. Protected:
+  // the file's lua: block may have used up the memory, which makes this an error, not a panic.
   void make_tables() {
-    lua_State* L = p_->lua->state();
-    lua_rawgeti(L, LUA_REGISTRYINDEX, p_->lua->env_ref());
-    const int env = lua_gettop(L);
-    auto key_ref = [&](const std::string& k) {
-      lua_pushlstring(L, k.data(), k.size());
-      return luaL_ref(L, LUA_REGISTRYINDEX);
-    };
-    for (auto& b : p_->bindings) {
-      lua_getfield(L, env, b.component.c_str());
-      if (lua_isnil(L, -1)) {
-        lua_pop(L, 1);
-        lua_newtable(L);
-        lua_pushvalue(L, -1);
-        lua_setfield(L, env, b.component.c_str());
-      }
-      b.table_ref = luaL_ref(L, LUA_REGISTRYINDEX);
-      b.key_ref = key_ref(b.output);
+    FsmProgram& p = *p_;
+    // Sized here: growing a vector inside the protected call could throw through Lua's C frames.
+    p.param_key_refs.assign(p.params.size(), -1);
+    p.param_choice_refs.resize(p.params.size());
+    for (std::size_t i = 0; i < p.params.size(); ++i) p.param_choice_refs[i].assign(p.params[i].choices.size(), -1);
+    p.state_name_refs.assign(p.states.size(), -1);
+    p.params_ref = p.lua->params_ref();
+    std::string err;
+    const bool ok = p.lua->protect(
+        [&p](lua_State* L) {
+          luaL_checkstack(L, 16, nullptr);
+          auto key_ref = [L](const std::string& k) {
+            lua_pushlstring(L, k.data(), k.size());
+            return luaL_ref(L, LUA_REGISTRYINDEX);
+          };
+          auto preset = [L](int table_ref, int key) {  // a key present from the start, never nil
+            lua_rawgeti(L, LUA_REGISTRYINDEX, table_ref);
+            lua_rawgeti(L, LUA_REGISTRYINDEX, key);
+            lua_pushboolean(L, 0);
+            lua_rawset(L, -3);
+            lua_pop(L, 1);
+          };
+          lua_rawgeti(L, LUA_REGISTRYINDEX, p.lua->bound_ref());
+          const int bound = lua_gettop(L);
+          lua_newtable(L);  // component name -> its table, while building
+          const int tables = lua_gettop(L);
+          for (auto& b : p.bindings) {
+            lua_pushlstring(L, b.component.data(), b.component.size());
+            if (lua_rawget(L, tables) == LUA_TNIL) {
+              lua_pop(L, 1);
+              lua_newtable(L);
+              lua_pushlstring(L, b.component.data(), b.component.size());
+              lua_pushvalue(L, -2);
+              lua_rawset(L, tables);
+              lua_pushlstring(L, b.component.data(), b.component.size());
+              push_read_only(L, -2, "component outputs are read-only");
+              lua_rawset(L, bound);
+            }
+            b.table_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+            b.key_ref = key_ref(b.output);
+            preset(b.table_ref, b.key_ref);
+          }
+          for (std::size_t i = 0; i < p.params.size(); ++i) {
+            p.param_key_refs[i] = key_ref(p.params[i].name);
+            preset(p.params_ref, p.param_key_refs[i]);
+            for (std::size_t c = 0; c < p.params[i].choices.size(); ++c) p.param_choice_refs[i][c] = key_ref(p.params[i].choices[c]);
+          }
+          p.state_key_ref = key_ref(p.outputs[p.outputs.size() - 2].name);  // "state"
+          p.state_time_key_ref = key_ref(p.outputs.back().name);          // "state_time"
+          for (std::size_t i = 0; i < p.states.size(); ++i) p.state_name_refs[i] = key_ref(p.states[i].name);
+          lua_settop(L, bound - 1);
+        },
+        err);
+    if (!ok) {
+      d_.push_back(error_at(def_.component_mark, "Lua: " + err + " (setting up the state machine's tables)"));
+      return;
     }
-    lua_newtable(L);
-    lua_pushvalue(L, -1);
-    lua_setfield(L, env, "params");
-    p_->params_ref = luaL_ref(L, LUA_REGISTRYINDEX);
-    for (const auto& prm : p_->params) p_->param_key_refs.push_back(key_ref(prm.name));
-    p_->state_key_ref = key_ref("state");
-    p_->state_time_key_ref = key_ref("state_time");
-    for (const auto& st : p_->states) p_->state_name_refs.push_back(key_ref(st.name));
-    lua_pop(L, 1);
+    // Enum choices of the outputs read: pre-made once per binding (binding several outputs of
+    // one component with the same choices is rare enough not to share them).
+    for (auto& b : p.bindings) {
+      const ComponentInfo* c = find(b.component);
+      const PortSpec* o = c ? c->output(b.output) : nullptr;
+      if (!o || o->choices.empty()) continue;
+      const bool made = p.lua->protect(
+          [&b, o](lua_State* L) {
+            for (std::size_t i = 0; i < b.choice_refs.size() && i < o->choices.size(); ++i) {
+              lua_pushlstring(L, o->choices[i].data(), o->choices[i].size());
+              b.choice_refs[i] = luaL_ref(L, LUA_REGISTRYINDEX);
+            }
+          },
+          err);
+      if (!made) {
+        d_.push_back(error_at(def_.component_mark, "Lua: " + err + " (setting up the state machine's tables)"));
+        return;
+      }
+    }
   }
 
   const BehaviorDef& def_;
@@ -316,6 +444,9 @@ class Compiler {
   Diagnostics& d_;
   std::shared_ptr<FsmProgram> p_;
   std::set<std::string> globals_;
+  std::unordered_map<std::string, int> state_indices_;
+  Nanos load_started_ = 0;
+  bool stopped_ = false;  // compiling stopped: out of Lua memory or of time (reported once)
 };
 
 }  // namespace
@@ -351,6 +482,9 @@ bool FsmProgram::link(Engine& engine, Diagnostics& diags) {
     if (b.index < 0) {
       diags.push_back(error_at(m, b.component + "." + b.output + " is not in the engine"));
       ok = false;
+    } else if (b.target->outputs()[static_cast<std::size_t>(b.index)].choices.size() != b.choice_refs.size()) {
+      diags.push_back(error_at(m, b.component + "." + b.output + " has other choices in the engine than when compiled"));
+      ok = false;
     }
   }
   return ok;
@@ -358,7 +492,12 @@ bool FsmProgram::link(Engine& engine, Diagnostics& diags) {
 
 std::shared_ptr<FsmProgram> compile_behavior(const BehaviorDef& def, const Catalogue& catalogue, Diagnostics& diags,
                                              LuaSandbox::Limits limits) {
-  return Compiler(def, catalogue, diags, limits).run();
+  try {
+    return Compiler(def, catalogue, diags, limits).run();
+  } catch (const std::exception& e) {  // the sandbox could not be built (its memory limit)
+    diags.push_back(error_at(def.component_mark, std::string("Lua: ") + e.what()));
+    return nullptr;
+  }
 }
 
 }  // namespace activa

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -52,12 +53,16 @@ struct FsmProgram {
     std::vector<Transition> transitions;
   };
   // One output of another component that this file's expressions read.
+  // Binding never allocates in Lua (so it needs no protected call on the control loop): every
+  // key exists from compile time in a table only the engine can reach (the file reads it
+  // through a read-only view), values are numbers, booleans or pre-made strings, never nil.
   struct Binding {
     std::string component, output;
     Component* target = nullptr;
     int index = -1;
-    int table_ref = -1;  // the Lua table named after the component
+    int table_ref = -1;  // the table behind the read-only view named after the component
     int key_ref = -1;    // the field name, as a Lua string
+    std::vector<int> choice_refs;  // an enum output's choices, as Lua strings
   };
 
   std::string file;
@@ -70,14 +75,18 @@ struct FsmProgram {
   std::vector<Transition> any;
   int initial = 0;
   std::vector<Binding> bindings;
-  int params_ref = -1;
+  int params_ref = -1;  // the table behind the params view
   std::vector<int> param_key_refs;
+  std::vector<std::vector<int>> param_choice_refs;  // per param: its enum choices as Lua strings
   int state_key_ref = -1, state_time_key_ref = -1;
   std::vector<int> state_name_refs;  // each state's name as a Lua string
   // What the expressions read, so a step binds only that.
   bool reads_state = false, reads_state_time = false;
   std::vector<bool> reads_param;
   std::unique_ptr<LuaSandbox> lua;
+  // Every component name the compile looked up (found or not): what else the program depends
+  // on besides its own file, so a reload can reuse it while none of those changed.
+  std::set<std::string> looked_up;
 
   int state_index(const std::string& name) const;
   // Resolves components and port indices by name in `engine`; false with diagnostics if one

@@ -87,7 +87,7 @@ std::vector<LuaReference> lua_references(std::string_view s) {
         continue;
       }
       if (is_member || locals.count(word)) continue;
-      LuaReference r{word, "", start};
+      LuaReference r{word, "", start, 0, 0};
       std::size_t j = i;
       while (j < s.size() && s[j] == ' ') ++j;
       if (j < s.size() && s[j] == '.' && (j + 1 >= s.size() || s[j + 1] != '.')) {
@@ -102,6 +102,18 @@ std::vector<LuaReference> lua_references(std::string_view s) {
     }
     if (!std::isspace(static_cast<unsigned char>(c))) prev_sig = c;
     ++i;
+  }
+  // Positions in one pass over the text (references come in order): per reference from the
+  // start would be quadratic in a long expression.
+  std::size_t pos = 0, line = 0, line_start = 0;
+  for (auto& r : out) {
+    for (; pos < r.offset; ++pos)
+      if (s[pos] == '\n') {
+        ++line;
+        line_start = pos + 1;
+      }
+    r.line = line;
+    r.column = r.offset - line_start;
   }
   return out;
 }

@@ -5,43 +5,71 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "engine/language/internal/lua_library.hpp"
+
 namespace activa {
 
 namespace {
 
-void instruction_limit_hook(lua_State* L, lua_Debug*) { luaL_error(L, "instruction limit exceeded (runaway expression?)"); }
+// How often (in VM instructions) the hook counts and looks at the clock.
+constexpr int kHookPeriod = 1000;
 
-// A table whose reads fall through to `source` and whose writes fail: shared library tables
-// cannot be modified by an expression.
-void push_read_only(lua_State* L, int source_index) {
-  source_index = lua_absindex(L, source_index);
-  lua_newtable(L);       // proxy
-  lua_newtable(L);       // its metatable
-  lua_pushvalue(L, source_index);
-  lua_setfield(L, -2, "__index");
-  lua_pushcfunction(L, [](lua_State* s) -> int { return luaL_error(s, "library tables are read-only"); });
-  lua_setfield(L, -2, "__newindex");
-  lua_pushboolean(L, 0);
-  lua_setfield(L, -2, "__metatable");
-  lua_setmetatable(L, -2);
-}
+LuaSandbox& sandbox_of(lua_State* L) { return **static_cast<LuaSandbox**>(lua_getextraspace(L)); }
 
-// Copies the named fields of the table at `from` into a new table left on the stack.
-void push_subset(lua_State* L, int from, std::initializer_list<const char*> names) {
-  from = lua_absindex(L, from);
-  lua_newtable(L);
-  for (const char* n : names) {
-    lua_getfield(L, from, n);
-    lua_setfield(L, -2, n);
+// __newindex of the environment: a new global, unless it is a name the engine binds.
+int assign_global(lua_State* L) {
+  if (lua_type(L, 2) == LUA_TSTRING) {
+    lua_pushvalue(L, 2);
+    if (lua_rawget(L, lua_upvalueindex(1)) != LUA_TNIL)
+      return luaL_error(L, "cannot assign '%s': the engine sets it", lua_tostring(L, 2));
+    lua_pop(L, 1);
   }
+  lua_settop(L, 3);
+  lua_rawset(L, 1);
+  return 0;
 }
 
 }  // namespace
 
 LuaSandbox::LuaSandbox(Limits limits) : limits_(limits) {
+  hook_period_ = limits_.instructions < kHookPeriod ? (limits_.instructions > 0 ? limits_.instructions : 1) : kHookPeriod;
   L_ = lua_newstate(&LuaSandbox::allocate, this);
   if (!L_) throw std::runtime_error("cannot create a Lua state");
-  build_environment();
+  *static_cast<LuaSandbox**>(lua_getextraspace(L_)) = this;
+  std::string error;
+  const bool ok = protect(
+      [this](lua_State* L) {
+        luaL_checkstack(L, 32, nullptr);
+        lua_newtable(L);  // the environment
+        const int env = lua_gettop(L);
+        open_sandbox_library(L, env);
+        lua_newtable(L);  // the bound names: params and state from the start, components at compile
+        const int bound = lua_gettop(L);
+        lua_newtable(L);  // the params, behind a read-only view
+        push_read_only(L, -1, "params are read-only");
+        lua_setfield(L, bound, "params");
+        params_ref_ = luaL_ref(L, LUA_REGISTRYINDEX);
+        lua_pushboolean(L, 0);
+        lua_setfield(L, bound, "state");
+        lua_pushinteger(L, 0);
+        lua_setfield(L, bound, "state_time");
+        lua_newtable(L);  // the environment's metatable
+        lua_pushvalue(L, bound);
+        lua_setfield(L, -2, "__index");
+        lua_pushvalue(L, bound);
+        lua_pushcclosure(L, &assign_global, 1);
+        lua_setfield(L, -2, "__newindex");
+        lua_pushboolean(L, 0);
+        lua_setfield(L, -2, "__metatable");
+        lua_setmetatable(L, env);
+        bound_ref_ = luaL_ref(L, LUA_REGISTRYINDEX);
+        env_ref_ = luaL_ref(L, LUA_REGISTRYINDEX);
+      },
+      error);
+  if (!ok) {
+    lua_close(L_);
+    throw std::runtime_error("cannot build the Lua sandbox: " + error);
+  }
 }
 
 LuaSandbox::~LuaSandbox() {
@@ -62,47 +90,44 @@ void* LuaSandbox::allocate(void* ud, void* ptr, std::size_t osize, std::size_t n
   return p;
 }
 
-void LuaSandbox::build_environment() {
-  lua_State* L = L_;
-  luaL_requiref(L, LUA_GNAME, luaopen_base, 1);
-  luaL_requiref(L, LUA_MATHLIBNAME, luaopen_math, 1);
-  luaL_requiref(L, LUA_STRLIBNAME, luaopen_string, 1);
-  luaL_requiref(L, LUA_TABLIBNAME, luaopen_table, 1);
-  lua_settop(L, 0);
+void* LuaSandbox::payload(lua_State* L) { return lua_touserdata(L, 1); }
 
-  lua_newtable(L);  // 1: the environment
-  lua_pushglobaltable(L);  // 2
-  for (const char* f : {"assert", "error", "ipairs", "next", "pairs", "select", "tonumber", "tostring", "type"}) {
-    lua_getfield(L, 2, f);
-    lua_setfield(L, 1, f);
-  }
-  lua_getfield(L, 2, LUA_MATHLIBNAME);
-  push_read_only(L, -1);
-  lua_setfield(L, 1, "math");
-  lua_pop(L, 1);
+bool LuaSandbox::protect_call(int (*f)(lua_State*), void* fn, int args, std::string& error) {
+  lua_pushcfunction(L_, f);  // a light C function and a light userdata: pushing them allocates nothing
+  lua_pushlightuserdata(L_, fn);
+  lua_rotate(L_, -(args + 2), 2);  // below the arguments
+  return finish(lua_pcall(L_, args + 1, 0, 0), error);
+}
 
-  // Pattern functions are left out: their matcher runs in C, where the instruction limit
-  // cannot stop a pathological pattern.
-  lua_getfield(L, 2, LUA_STRLIBNAME);
-  push_subset(L, -1, {"byte", "char", "format", "len", "lower", "rep", "reverse", "sub", "upper"});
-  const int safe_string = lua_gettop(L);
-  push_read_only(L, safe_string);
-  lua_setfield(L, 1, "string");
-  // Method calls on strings ("x"):f() go through the string metatable: point it at the subset.
-  lua_pushliteral(L, "");
-  lua_getmetatable(L, -1);
-  push_read_only(L, safe_string);
-  lua_setfield(L, -2, "__index");
-  lua_pop(L, 4);  // metatable, "", subset, string lib
+bool LuaSandbox::finish(int status, std::string& error) {
+  out_of_memory_ = status == LUA_ERRMEM;
+  if (status == LUA_OK) return true;
+  // Only a string is read as text: lua_tostring would convert a number in place (allocating).
+  error = lua_type(L_, -1) == LUA_TSTRING ? lua_tostring(L_, -1) : "error object is not a string";
+  lua_pop(L_, 1);
+  return false;
+}
 
-  lua_getfield(L, 2, LUA_TABLIBNAME);
-  push_subset(L, -1, {"concat", "insert", "remove", "sort", "unpack"});
-  push_read_only(L, -1);
-  lua_setfield(L, 1, "table");
-  lua_pop(L, 2);
+void LuaSandbox::hook(lua_State* L, lua_Debug*) {
+  LuaSandbox& s = sandbox_of(L);
+  if (--s.hooks_left_ <= 0) luaL_error(L, "instruction limit exceeded (runaway expression?)");
+  check_time(L);
+}
 
-  lua_pop(L, 1);  // global table
-  env_ref_ = luaL_ref(L, LUA_REGISTRYINDEX);
+void LuaSandbox::check_time(lua_State* L) {
+  LuaSandbox& s = sandbox_of(L);
+  const Nanos now = s.limits_.clock();
+  if (s.deadline_ < 0)
+    s.deadline_ = now + s.budget_;
+  else if (now > s.deadline_)
+    luaL_error(L, "time limit exceeded (%d ms a call; a loop in a library function?)", static_cast<int>(s.budget_ / 1000000));
+}
+
+void LuaSandbox::arm(Nanos wall_time) {
+  hooks_left_ = (limits_.instructions + hook_period_ - 1) / hook_period_;
+  budget_ = wall_time;
+  deadline_ = -1;
+  lua_sethook(L_, &LuaSandbox::hook, LUA_MASKCOUNT, hook_period_);
 }
 
 int LuaSandbox::split_message(std::string_view m, std::string& message) {
@@ -112,7 +137,7 @@ int LuaSandbox::split_message(std::string_view m, std::string& message) {
     std::size_t i = colon + 1;
     int line = 0;
     bool digits = false;
-    while (i < m.size() && m[i] >= '0' && m[i] <= '9') {
+    while (i < m.size() && m[i] >= '0' && m[i] <= '9' && line < 100000000) {
       line = line * 10 + (m[i] - '0');
       ++i;
       digits = true;
@@ -134,48 +159,46 @@ std::string padded(std::string_view code, int line, std::string_view prefix) {
   s.append(code);
   return s;
 }
-
-bool load(lua_State* L, const std::string& src, const std::string& file, int env_ref, std::string& error) {
-  const std::string chunk = "@" + file;
-  if (luaL_loadbufferx(L, src.data(), src.size(), chunk.c_str(), "t") != LUA_OK) {
-    error = lua_tostring(L, -1) ? lua_tostring(L, -1) : "cannot compile";
-    lua_pop(L, 1);
-    return false;
-  }
-  lua_rawgeti(L, LUA_REGISTRYINDEX, env_ref);
-  lua_setupvalue(L, -2, 1);  // the chunk's only upvalue is _ENV
-  return true;
-}
 }  // namespace
 
 std::string LuaSandbox::run_chunk(std::string_view code, const std::string& file, int line) {
   std::string error;
-  if (!load(L_, padded(code, line, ""), file, env_ref_, error)) return error;
-  lua_sethook(L_, &instruction_limit_hook, LUA_MASKCOUNT, limits_.instructions);
-  if (lua_pcall(L_, 0, 0, 0) != LUA_OK) {
-    error = lua_tostring(L_, -1) ? lua_tostring(L_, -1) : "error";
-    lua_pop(L_, 1);
+  const std::string src = padded(code, line, "");
+  const std::string chunk = "@" + file;
+  // Loading is protected inside Lua; setting the chunk's _ENV allocates nothing.
+  const int loaded = luaL_loadbufferx(L_, src.data(), src.size(), chunk.c_str(), "t");
+  if (loaded != LUA_OK) {
+    finish(loaded, error);
+    return error;
   }
+  lua_rawgeti(L_, LUA_REGISTRYINDEX, env_ref_);
+  lua_setupvalue(L_, -2, 1);  // the chunk's only upvalue is _ENV
+  arm(limits_.wall_time);
+  finish(lua_pcall(L_, 0, 0, 0), error);
   return error;
 }
 
 int LuaSandbox::compile_expression(std::string_view expr, const std::string& file, int line, std::string& error) {
   // `return` must be the last statement, so "1; os.exit()" cannot ride along.
   const std::string src = padded(expr, line, "return ");
-  if (!load(L_, src, file, env_ref_, error)) return -1;
-  return luaL_ref(L_, LUA_REGISTRYINDEX);
+  const std::string chunk = "@" + file;
+  const int loaded = luaL_loadbufferx(L_, src.data(), src.size(), chunk.c_str(), "t");
+  if (loaded != LUA_OK) {
+    finish(loaded, error);
+    return -1;
+  }
+  lua_rawgeti(L_, LUA_REGISTRYINDEX, env_ref_);
+  lua_setupvalue(L_, -2, 1);
+  int ref = -1;
+  // luaL_ref may grow the registry: protected.
+  if (!protect([&ref](lua_State* L) { ref = luaL_ref(L, LUA_REGISTRYINDEX); }, error, 1)) return -1;
+  return ref;
 }
 
 bool LuaSandbox::call(int ref, std::string& error) {
   lua_rawgeti(L_, LUA_REGISTRYINDEX, ref);
-  lua_sethook(L_, &instruction_limit_hook, LUA_MASKCOUNT, limits_.instructions);  // re-armed every call
-  if (lua_pcall(L_, 0, 1, 0) != LUA_OK) {
-    const char* m = lua_tostring(L_, -1);
-    error = m ? m : "error object is not a string";
-    lua_pop(L_, 1);
-    return false;
-  }
-  return true;
+  arm(limits_.wall_time);  // re-armed every call
+  return finish(lua_pcall(L_, 0, 1, 0), error);
 }
 
 void LuaSandbox::release(int ref) {
