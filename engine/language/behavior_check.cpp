@@ -107,6 +107,7 @@ ParsedFile parse_file(const SourceFile& f, bool schema) {
   }
   if (schema) validate_behavior_schema(root, f.text, f.path, d);
   const std::size_t schema_count = d.size();
+  out.schema_errors = has_errors(d);
   // The parser reports some structural problems the schema found, in its own words: keep the
   // schema's, but always the duplicate keys, which a schema cannot see.
   Diagnostics parse_diags;
@@ -153,7 +154,7 @@ std::size_t dependencies_hash(const std::set<std::string>& names, const Catalogu
 }
 
 std::shared_ptr<FsmProgram> compile_cached(const ParsedFile& f, const BehaviorDef& b, const Catalogue& cat,
-                                           Diagnostics& d, CompileCache* cache) {
+                                           Diagnostics& d, CompileCache* cache, const LuaSandbox::Limits& limits) {
   if (cache) {
     auto it = cache->by_path.find(f.path);
     if (it != cache->by_path.end() && it->second.text_hash == f.hash &&
@@ -162,7 +163,9 @@ std::shared_ptr<FsmProgram> compile_cached(const ParsedFile& f, const BehaviorDe
       return it->second.program;
     }
   }
-  auto p = compile_behavior(b, cat, d);
+  // Empty and too long expressions are the schema's findings when it found errors in the file:
+  // the compiler refuses them without saying so again.
+  auto p = compile_behavior(b, cat, d, limits, f.schema_errors);
   if (cache) {
     ++cache->compiled;
     if (p)
@@ -175,7 +178,8 @@ std::shared_ptr<FsmProgram> compile_cached(const ParsedFile& f, const BehaviorDe
 
 }  // namespace
 
-CheckedSet check_parsed(const std::vector<const ParsedFile*>& files, const Catalogue& base, CompileCache* cache) {
+CheckedSet check_parsed(const std::vector<const ParsedFile*>& files, const Catalogue& base, CompileCache* cache,
+                        const LuaSandbox::Limits& limits) {
   CheckedSet out;
   Diagnostics& d = out.diagnostics;
   for (const ParsedFile* f : files) {
@@ -191,8 +195,8 @@ CheckedSet check_parsed(const std::vector<const ParsedFile*>& files, const Catal
   if (cache) cache->compiled = cache->reused = 0;
   for (std::size_t i = 0; i < out.defs.size(); ++i) {
     const BehaviorDef& b = out.defs[i];
-    check_reachable(b, d);
-    auto p = b.component.empty() ? nullptr : compile_cached(*files[i], b, cat, d, cache);
+    if (!has_errors(files[i]->diagnostics)) check_reachable(b, d);  // of a well-formed file only
+    auto p = b.component.empty() ? nullptr : compile_cached(*files[i], b, cat, d, cache, limits);
     compiled = compiled && p;
     out.programs.push_back(std::move(p));
   }

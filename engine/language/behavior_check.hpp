@@ -28,6 +28,7 @@ struct ParsedFile {
   std::size_t hash = 0;  // of the text
   BehaviorDef def;
   Diagnostics diagnostics;
+  bool schema_errors = false;  // the schema found errors (it also checks expression lengths)
 };
 ParsedFile parse_file(const SourceFile& file, bool schema = true);
 
@@ -61,7 +62,7 @@ struct CompileCache {
 // The set checks and compilation over files parsed already; with a cache, unchanged files
 // keep their compiled programs (the same objects).
 CheckedSet check_parsed(const std::vector<const ParsedFile*>& files, const Catalogue& base,
-                        CompileCache* cache = nullptr);
+                        CompileCache* cache = nullptr, const LuaSandbox::Limits& limits = {});
 
 // Files given as paths or folders (every *.yaml inside), read from disk.
 std::vector<SourceFile> read_behavior_files(const std::vector<std::string>& paths, Diagnostics& diags);

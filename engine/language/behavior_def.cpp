@@ -356,8 +356,12 @@ class Parser {
       } else if (k == "states") {
         has_states = true;
         each(v, "states", [&](const std::string& name, const YAML::Node& sk, const YAML::Node& sv) {
-          b.states.push_back(state(name, sk, sv));
+          if (b.states.size() < limits::kMaxStatesPerMachine) b.states.push_back(state(name, sk, sv));
         });
+        if (v.IsMap() && v.size() > limits::kMaxStatesPerMachine)  // the rest is not even read
+          error(v, "more than " + std::to_string(limits::kMaxStatesPerMachine) +
+                       " states in one state machine (the limit): split it into components");
+        if (b.states.empty() && (v.IsMap() || v.IsNull())) error(kn, "a state machine needs at least one state");
       } else if (k == "doc") {
       } else {
         error(kn, "unknown key '" + k + "' (expected component, rate_hz, params, outputs, lua, initial, any, states, doc)");

@@ -23,10 +23,11 @@ std::vector<std::string> folders_of(const std::vector<std::string>& paths) {
 }
 }  // namespace
 
-BehaviorLibrary::BehaviorLibrary(Engine& engine, std::vector<std::string> paths)
+BehaviorLibrary::BehaviorLibrary(Engine& engine, std::vector<std::string> paths, LuaSandbox::Limits lua_limits)
     : engine_(engine),
       paths_(std::move(paths)),
       base_(Catalogue::of_engine(engine)),
+      lua_limits_(lua_limits),
       files_(std::make_unique<FileWatcher>(folders_of(paths_))) {}
 
 BehaviorLibrary::~BehaviorLibrary() {
@@ -66,7 +67,7 @@ Diagnostics BehaviorLibrary::stage_checked(bool initial) {
     parsed.push_back(&it->second);
   }
   for (auto it = parsed_.begin(); it != parsed_.end();) it = content.count(it->first) ? std::next(it) : parsed_.erase(it);
-  CheckedSet set = check_parsed(parsed, base_, &compiled_);
+  CheckedSet set = check_parsed(parsed, base_, &compiled_, lua_limits_);
   diags.insert(diags.end(), set.diagnostics.begin(), set.diagnostics.end());
   // A component in the engine cannot be taken out of it: a file deleted (or renamed to define
   // another component) would leave its machine running while the reload said it was gone.

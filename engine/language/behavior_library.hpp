@@ -26,8 +26,9 @@ class FileWatcher;
 
 class BehaviorLibrary {
  public:
-  // `paths`: folders (every *.yaml inside) or single files.
-  BehaviorLibrary(Engine& engine, std::vector<std::string> paths);
+  // `paths`: folders (every *.yaml inside) or single files. `lua_limits` bound every file's
+  // sandbox (tests freeze its clock, so that only the instruction limit stops a runaway).
+  BehaviorLibrary(Engine& engine, std::vector<std::string> paths, LuaSandbox::Limits lua_limits = {});
   ~BehaviorLibrary();
 
   // Reads, checks and adds every file's component to the engine. On errors nothing is added.
@@ -70,6 +71,7 @@ class BehaviorLibrary {
   Engine& engine_;
   std::vector<std::string> paths_;
   Catalogue base_;  // the engine's C++ components, read once on the loop thread
+  LuaSandbox::Limits lua_limits_;
   std::map<std::string, std::size_t> content_;  // what runs (or is staged)
   std::map<std::string, ParsedFile> parsed_;     // by path: reused while the text is the same
   CompileCache compiled_;                         // programs reused while nothing they read changed

@@ -12,8 +12,9 @@
 namespace activa::limits {
 
 // Lua's parser is quadratic in the `and`/`or` terms of one expression; these bound its cost.
-inline constexpr std::size_t kMaxExpressionBytes = 4096;  // a guard, a modulation, an output
-inline constexpr std::size_t kMaxLuaBlockBytes = 32 * 1024;  // the lua: helper block
+// Counted in characters (UTF-8 code points), as the schema's maxLength counts them.
+inline constexpr std::size_t kMaxExpressionChars = 4096;     // a guard, a modulation, an output
+inline constexpr std::size_t kMaxLuaBlockChars = 32 * 1024;  // the lua: helper block
 
 // Each state costs Lua memory (its name, its tables) and checker time.
 inline constexpr std::size_t kMaxStatesPerMachine = 1000;
@@ -23,7 +24,7 @@ inline constexpr std::size_t kLuaMemoryBytes = 4u << 20;
 inline constexpr int kInstructionsPerCall = 100000;
 // Wall time of one call (a guard, an expression, the lua: block at load), including the C
 // library functions the instruction count cannot see; and of compiling one whole file.
-inline constexpr Nanos kWallTimePerCall = 5'000'000;    // 5 ms
+inline constexpr Nanos kWallTimePerCall = 10'000'000;   // 10 ms: one cycle of a 100 Hz loop
 inline constexpr Nanos kWallTimePerLoad = 1'000'000'000;  // 1 s
 // The longest string a library function (string.rep, string.format...) may build.
 inline constexpr std::size_t kMaxStringResultBytes = 1u << 20;

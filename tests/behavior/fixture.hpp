@@ -32,9 +32,17 @@ struct BehaviorFixture : ::testing::Test {
     engine.provide(&events);
   }
 
+  // The sandboxes' clock stands still: a runaway guard is stopped by the instruction limit,
+  // never by the wall-time limit a loaded test machine could reach first.
+  static LuaSandbox::Limits frozen_lua_clock() {
+    LuaSandbox::Limits l;
+    l.clock = [] { return Nanos{0}; };
+    return l;
+  }
+
   // Loads the folder; fails the test on errors.
   void load() {
-    library = std::make_unique<BehaviorLibrary>(engine, std::vector<std::string>{dir.path()});
+    library = std::make_unique<BehaviorLibrary>(engine, std::vector<std::string>{dir.path()}, frozen_lua_clock());
     const Diagnostics d = library->load();
     ASSERT_FALSE(has_errors(d)) << to_text(d);
   }

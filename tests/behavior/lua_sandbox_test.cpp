@@ -51,7 +51,7 @@ TEST(LuaSandbox, BytecodeIsRefused) {
 }
 
 TEST(LuaSandbox, RunawayExpressionIsStoppedEveryTime) {
-  LuaSandbox lua;
+  LuaSandbox lua(BehaviorFixture::frozen_lua_clock());  // the instruction limit, not the time limit
   std::string err;
   const int ref = lua.compile_expression("(function() while true do end end)()", "t.yaml", 7, err);
   ASSERT_GE(ref, 0) << err;

@@ -67,7 +67,7 @@ TEST(Schema, OnlyTrueAndFalseAreBooleans) {  // YAML 1.2 core: yes/on are string
 
 TEST(Schema, RangesNameTheKey) {
   EXPECT_EQ(only(schema_of(head + "rate_hz: 0\nstates: {A: {}}\n")),
-            "s.yaml:3:10: error: rate_hz must be greater than 0, not a number (0)");
+            "s.yaml:3:10: error: rate_hz must be at least 0.001, not a number (0)");
   EXPECT_EQ(only(schema_of(head + "states:\n  A:\n    transitions:\n      - {to: A, when: \"true\", for: -1}\n")),
             "s.yaml:6:36: error: states.A.transitions[0].for must be at least 0, not a number (-1)");
 }

@@ -33,24 +33,24 @@ bool is_identifier(const std::string& s) {
   return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
-// Where a reference found in `text` (which starts at `m`) is in the file.
+// Where a reference found in `text` (which starts at `m`) is in the file. Only a block scalar
+// (| or >) keeps its line breaks, and all its lines share the indentation of the first.
 SourceMark at_reference(const SourceMark& m, const LuaReference& r) {
   SourceMark at = m;
-  if (r.line == 0) {
-    at.col += static_cast<int>(r.column);
-  } else {
-    at.line += static_cast<int>(r.line);
-    at.col = static_cast<int>(r.column) + 1;
-  }
+  at.line += static_cast<int>(r.line);
+  at.col += static_cast<int>(r.column);
   return at;
 }
 
-std::string bytes(std::size_t n) { return std::to_string(n) + " bytes"; }
+// Characters, not bytes, as JSON Schema's maxLength counts them: the schema and the checker agree.
+std::size_t characters(const std::string& s) {
+  return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+}
 
 class Compiler {
  public:
-  Compiler(const BehaviorDef& def, const Catalogue& cat, Diagnostics& d, LuaSandbox::Limits limits)
-      : def_(def), cat_(cat), d_(d) {
+  Compiler(const BehaviorDef& def, const Catalogue& cat, Diagnostics& d, LuaSandbox::Limits limits, bool structure_reported)
+      : def_(def), cat_(cat), d_(d), structure_reported_(structure_reported) {
     p_ = std::make_shared<FsmProgram>();
     p_->lua = std::make_unique<LuaSandbox>(limits);
   }
@@ -81,9 +81,9 @@ class Compiler {
                                           "' is reserved: every state machine has the outputs state and state_time"));
 
     bool lua_ran = false;
-    if (def_.lua.size() > limits::kMaxLuaBlockBytes) {
-      d_.push_back(error_at(def_.lua_mark, "the lua: block is " + bytes(def_.lua.size()) + " long; the limit is " +
-                                               bytes(limits::kMaxLuaBlockBytes)));
+    if (characters(def_.lua) > limits::kMaxLuaBlockChars) {
+      structural(error_at(def_.lua_mark, "the lua: block is " + std::to_string(characters(def_.lua)) +
+                                               " characters long; the limit is " + std::to_string(limits::kMaxLuaBlockChars)));
     } else if (!def_.lua.empty()) {
       const std::string err = p.lua->run_chunk(def_.lua, def_.file, def_.lua_mark.line);
       if (!err.empty()) lua_error_at(def_.lua_mark, err, "in lua:");
@@ -113,9 +113,9 @@ class Compiler {
       for (const auto& a : s.activate) all_activated.push_back(a.component);
     const std::set<std::string> visible_anywhere = visible_from(all_activated);
 
-    if (def_.states.empty()) d_.push_back(error_at(def_.component_mark, "a state machine needs at least one state"));
+    // No states at all was reported by the parser (at states:).
     p.initial = state_index(def_.initial);
-    if (p.initial < 0 && !def_.initial.empty())
+    if (p.initial < 0 && !def_.initial.empty() && !def_.states.empty())  // no states: reported already
       d_.push_back(error_at(def_.initial_mark, "initial state '" + def_.initial + "' is not defined"));
 
     for (const auto& t : def_.any) p.any.push_back(transition(t, visible_anywhere, "any state"));
@@ -138,12 +138,21 @@ class Compiler {
     }
     for (const auto& o : def_.outputs)  // an output without value: was reported by the parser
       p.output_exprs.push_back(o.expr.empty() ? FsmProgram::Expr{} : expression(o.expr, o.expr_mark, visible_anywhere, "outputs"));
-    if (count_errors() != errors_before) return nullptr;
+    if (count_errors() != errors_before || refused_) return nullptr;
     make_tables();
     return count_errors() == errors_before ? p_ : nullptr;
   }
 
  private:
+  // A finding the schema also makes: reported unless the schema did (it refuses the file then).
+  void structural(Diagnostic d) {
+    if (structure_reported_) {
+      refused_ = true;
+      return;
+    }
+    d_.push_back(std::move(d));
+  }
+
   std::size_t count_errors() const {
     return static_cast<std::size_t>(std::count_if(d_.begin(), d_.end(), [](const Diagnostic& x) { return x.is_error(); }));
   }
@@ -193,12 +202,13 @@ class Compiler {
     e.text = text;
     e.mark = m;
     if (text.find_first_not_of(" \t\n") == std::string::npos) {
-      d_.push_back(error_at(m, "empty expression in " + where));
+      structural(error_at(m, "empty expression in " + where));
       return e;
     }
-    if (text.size() > limits::kMaxExpressionBytes) {
-      d_.push_back(error_at(m, "expression in " + where + " is " + bytes(text.size()) + " long; the limit is " +
-                                   bytes(limits::kMaxExpressionBytes) + " (move the logic into a lua: helper function)"));
+    if (characters(text) > limits::kMaxExpressionChars) {
+      structural(error_at(m, "expression in " + where + " is " + std::to_string(characters(text)) +
+                                   " characters long; the limit is " + std::to_string(limits::kMaxExpressionChars) +
+                                   " (move the logic into a lua: helper function)"));
       return e;
     }
     if (stopped_) return e;  // out of memory or of time: reported once
@@ -213,7 +223,7 @@ class Compiler {
     e.ref = p_->lua->compile_expression(text, def_.file, m.line, err);
     if (e.ref < 0) {
       if (p_->lua->out_of_memory()) {
-        d_.push_back(error_at(m, "the file's Lua memory (" + bytes(p_->lua->limits().memory_bytes) +
+        d_.push_back(error_at(m, "the file's Lua memory (" + std::to_string(p_->lua->limits().memory_bytes) + " bytes" +
                                      ") is full at this expression: the file is too large, or its lua: block keeps too much"));
         stopped_ = true;
         return e;
@@ -447,6 +457,8 @@ class Compiler {
   std::unordered_map<std::string, int> state_indices_;
   Nanos load_started_ = 0;
   bool stopped_ = false;  // compiling stopped: out of Lua memory or of time (reported once)
+  bool structure_reported_ = false;
+  bool refused_ = false;  // a structural finding left to the schema
 };
 
 }  // namespace
@@ -491,9 +503,9 @@ bool FsmProgram::link(Engine& engine, Diagnostics& diags) {
 }
 
 std::shared_ptr<FsmProgram> compile_behavior(const BehaviorDef& def, const Catalogue& catalogue, Diagnostics& diags,
-                                             LuaSandbox::Limits limits) {
+                                             LuaSandbox::Limits limits, bool structure_reported) {
   try {
-    return Compiler(def, catalogue, diags, limits).run();
+    return Compiler(def, catalogue, diags, limits, structure_reported).run();
   } catch (const std::exception& e) {  // the sandbox could not be built (its memory limit)
     diags.push_back(error_at(def.component_mark, std::string("Lua: ") + e.what()));
     return nullptr;

@@ -97,7 +97,9 @@ struct FsmProgram {
 // Compiles a parsed file. Reports unknown components, inputs and outputs, values of the wrong
 // type or out of range, undefined states, Lua syntax errors, and expressions naming components
 // their state cannot see. Returns null if there were errors.
+// `structure_reported`: the schema found errors in the file, so an empty or too long expression
+// is refused without a finding of its own (the schema reported it).
 std::shared_ptr<FsmProgram> compile_behavior(const BehaviorDef& def, const Catalogue& catalogue, Diagnostics& diags,
-                                             LuaSandbox::Limits limits = {});
+                                             LuaSandbox::Limits limits = {}, bool structure_reported = false);
 
 }  // namespace activa

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
 // Without this a malformed schema makes valijson print and abort().
@@ -160,12 +161,21 @@ class Converter {
 // ---- Reading the schema and the instance along a valijson error context. ----
 
 // A failing location: its JSON pointer, a readable name ("states.Go.transitions[0].for") and the
-// schema that applies there.
+// schemas that apply there: the one reached by properties/items, and the branches of its
+// allOf, if/then/else and dependencies that apply to the value (where the typed variants of a
+// property live, strict JSON Schema having no union types).
 struct Location {
   std::string ptr;
   std::string name;
   const json* value = nullptr;
-  const ordered* schema = nullptr;
+  std::vector<const ordered*> schemas;
+
+  // The first value of `key` in the schemas, or null.
+  const ordered* find(const char* key) const {
+    for (const ordered* s : schemas)
+      if (s->contains(key)) return &(*s)[key];
+    return nullptr;
+  }
 };
 
 const ordered* resolve(const ordered& root, const ordered* s) {
@@ -178,34 +188,104 @@ const ordered* resolve(const ordered& root, const ordered* s) {
   return s;
 }
 
-const ordered* child_schema(const ordered& root, const ordered* s, const std::string& key, bool index) {
-  if (!s || !s->is_object()) return nullptr;
-  if (index) return s->contains("items") ? resolve(root, &(*s)["items"]) : nullptr;
-  if (s->contains("properties") && (*s)["properties"].contains(key)) return resolve(root, &(*s)["properties"][key]);
-  if (s->contains("additionalProperties") && (*s)["additionalProperties"].is_object())
-    return resolve(root, &(*s)["additionalProperties"]);
-  return nullptr;
+const char* json_type(const json& v) {
+  switch (v.type()) {
+    case json::value_t::object:
+      return "object";
+    case json::value_t::array:
+      return "array";
+    case json::value_t::string:
+      return "string";
+    case json::value_t::boolean:
+      return "boolean";
+    case json::value_t::null:
+      return "null";
+    default:
+      return "number";
+  }
+}
+
+// Whether `v` satisfies an `if` of the schema: the subset of JSON Schema its conditions use
+// (type, required, properties with const).
+bool satisfies(const ordered& root, const ordered* s, const json* v) {
+  s = resolve(root, s);
+  if (!s || !s->is_object() || !v) return false;
+  if (s->contains("type") && (*s)["type"].is_string() && (*s)["type"].get<std::string>() != json_type(*v) &&
+      !((*s)["type"] == "number" && v->is_number()))
+    return false;
+  if (!v->is_object()) return !s->contains("required") && !s->contains("type");
+  for (const auto& k : s->contains("required") ? (*s)["required"] : ordered::array())
+    if (!v->contains(k.get<std::string>())) return false;
+  if (s->contains("properties"))
+    for (const auto& [k, sub] : (*s)["properties"].items())
+      if (v->contains(k) && sub.is_object() && sub.contains("const") && json(sub["const"]) != (*v)[k]) return false;
+  return true;
+}
+
+// `s` and the branches of it that apply to `v`.
+void applicable(const ordered& root, const ordered* s, const json* v, std::vector<const ordered*>& out, int depth = 0) {
+  s = resolve(root, s);
+  if (!s || !s->is_object() || depth > 8) return;
+  out.push_back(s);
+  if (s->contains("allOf"))  // by reference: the pointers collected must point into the schema
+    for (const auto& sub : (*s)["allOf"]) applicable(root, &sub, v, out, depth + 1);
+  if (s->contains("if")) {
+    const char* branch = satisfies(root, &(*s)["if"], v) ? "then" : "else";
+    if (s->contains(branch)) applicable(root, &(*s)[branch], v, out, depth + 1);
+  }
+  if (s->contains("anyOf") && v)  // the branch of the value's type: its pattern, its maxLength
+    for (const auto& sub : (*s)["anyOf"])
+      if (const ordered* r = resolve(root, &sub); r && r->is_object() && r->contains("type") && (*r)["type"].is_string() &&
+                                                  (*r)["type"].get<std::string>() == json_type(*v))
+        applicable(root, r, v, out, depth + 1);
+  if (s->contains("dependencies") && v && v->is_object())
+    for (const auto& [k, sub] : (*s)["dependencies"].items())
+      if (v->contains(k) && sub.is_object()) applicable(root, &sub, v, out, depth + 1);
+}
+
+// The schemas of a member (or, with index, an item) of the value the schemas `at` apply to.
+std::vector<const ordered*> children(const ordered& root, const std::vector<const ordered*>& at, const std::string& key,
+                                     bool index) {
+  std::vector<const ordered*> out;
+  for (const ordered* s : at) {
+    if (index) {
+      if (s->contains("items")) out.push_back(&(*s)["items"]);
+    } else if (s->contains("properties") && (*s)["properties"].contains(key)) {
+      out.push_back(&(*s)["properties"][key]);
+    } else if (s->contains("additionalProperties") && (*s)["additionalProperties"].is_object()) {
+      out.push_back(&(*s)["additionalProperties"]);
+    }
+  }
+  // Typed variants (in branches) first: they say more than the property's plain description.
+  std::stable_partition(out.begin(), out.end(), [&](const ordered* c) {
+    const ordered* r = resolve(root, c);
+    return r && r->is_object() && (r->contains("type") || r->contains("anyOf") || r->contains("const"));
+  });
+  return out;
 }
 
 Location locate(const std::vector<std::string>& context, const json& instance, const ordered& schema_doc) {
   Location l;
   l.value = &instance;
-  l.schema = resolve(schema_doc, &schema_doc);
+  applicable(schema_doc, &schema_doc, l.value, l.schemas);
   for (std::size_t i = 1; i < context.size(); ++i) {  // context[0] is "<root>"
     const std::string& c = context[i];
     const std::string key = c.size() >= 2 && c.front() == '[' && c.back() == ']' ? c.substr(1, c.size() - 2) : c;
+    std::vector<const ordered*> next;
     if (l.value && l.value->is_array()) {
       const std::size_t at = static_cast<std::size_t>(std::stoul(key));
       l.value = at < l.value->size() ? &(*l.value)[at] : nullptr;
       l.ptr += "/" + key;
       l.name += "[" + key + "]";
-      l.schema = child_schema(schema_doc, l.schema, key, true);
+      next = children(schema_doc, l.schemas, key, true);
     } else {
       l.value = l.value && l.value->is_object() && l.value->contains(key) ? &(*l.value)[key] : nullptr;
       l.ptr += "/" + pointer_token(key);
       l.name += (l.name.empty() ? "" : ".") + key;
-      l.schema = child_schema(schema_doc, l.schema, key, false);
+      next = children(schema_doc, l.schemas, key, false);
     }
+    l.schemas.clear();
+    for (const ordered* n : next) applicable(schema_doc, n, l.value, l.schemas);
   }
   return l;
 }
@@ -284,34 +364,47 @@ class Reporter {
   // nested error in vaguer words.
   bool report(const valijson::ValidationResults::Error& e, const json& instance) {
     const std::string& what = e.description;
-    if (what.rfind("Failed to validate", 0) == 0) return false;
+    const bool pattern_key = what.rfind("Failed to validate against schema associated with pattern", 0) == 0;
+    if (what.rfind("Failed to validate", 0) == 0 && !pattern_key) return false;
     const Location l = locate(e.context, instance, schema_doc_);
     const std::string name = l.name.empty() ? "the file" : l.name;
     const std::string in = l.name.empty() ? "" : " in " + l.name;
-    const ordered* s = l.schema;
     auto got = [&] { return l.value ? describe_value(*l.value) : std::string("?"); };
-    auto num = [&](const char* k) { return s && s->contains(k) ? number_text((*s)[k].get<double>()) : std::string("?"); };
+    auto num = [&](const char* k) {
+      const ordered* v = l.find(k);
+      return v && v->is_number() ? number_text(v->get<double>()) : std::string("?");
+    };
 
-    if (what.rfind("Object contains a property that could not be validated", 0) == 0) {
+    if (pattern_key) {  // a key no schema allows, e.g. an unknown "$..." in an activation
+      pattern_keys(l, in, quoted_in(what));
+    } else if (what.rfind("Object contains a property that could not be validated", 0) == 0) {
       unknown_keys(l, in, quoted_in(what));
     } else if (what.rfind("Missing required property", 0) == 0) {
       const std::string key = quoted_in(what);
-      const std::string why = purpose(child_schema(schema_doc_, s, key, false));
+      const std::vector<const ordered*> kids = children(schema_doc_, l.schemas, key, false);
+      // The property's own description (next to its $ref) says more than the shared definition's.
+      std::string why;
+      for (const ordered* kid : kids) {
+        const ordered* r = kid->is_object() && kid->contains("description") ? kid : resolve(schema_doc_, kid);
+        if (why.empty() && r && r->is_object()) why = purpose(r);
+      }
       add(value_mark(l.ptr), "missing key '" + key + "'" + in + (why.empty() ? "" : " (" + why + ")"));
     } else if (what.rfind("Value type not permitted", 0) == 0) {
-      std::vector<std::string> types;
-      if (s && s->contains("type")) {
-        const ordered& t = (*s)["type"];
-        if (t.is_string()) types.push_back(type_name(t.get<std::string>()));
-        for (const auto& x : t.is_array() ? t : ordered::array()) types.push_back(type_name(x.get<std::string>()));
-      }
+      const std::vector<std::string> types = allowed_types(l);
+      // A value of an allowed type failed another branch of an anyOf: the branch of its own
+      // type reports what is wrong with it.
+      if (l.value && std::find(types.begin(), types.end(), type_name(json_type(*l.value))) != types.end()) return false;
       add(value_mark(l.ptr), name + " must be " + (types.empty() ? "of another type" : one_of(types)) + ", not " + got());
     } else if (what.rfind("Failed to match against any enum values", 0) == 0) {
       std::vector<std::string> xs;
-      for (const auto& x : s && s->contains("enum") ? (*s)["enum"] : ordered::array()) xs.push_back(x.dump());
+      const ordered* e_ = l.find("enum");
+      for (const auto& x : e_ ? *e_ : ordered::array()) xs.push_back(x.dump());
       for (auto& x : xs)
         if (x.size() >= 2 && x.front() == '"') x = x.substr(1, x.size() - 2);
       add(value_mark(l.ptr), name + " must be " + one_of(xs) + ", not " + got());
+    } else if (what.rfind("Failed to match expected value set by 'const'", 0) == 0) {
+      // The only const that can fail: a port's type, where values: asks for an enum.
+      add(value_mark(l.ptr), name + " must be enum where values: is given, not " + got());
     } else if (what.rfind("Expected number greater than or equal to", 0) == 0) {
       add(value_mark(l.ptr), name + " must be at least " + num("minimum") + ", not " + got());
     } else if (what.rfind("Expected number greater than", 0) == 0) {
@@ -322,8 +415,14 @@ class Reporter {
       add(value_mark(l.ptr), name + " must be less than " + num("exclusiveMaximum") + ", not " + got());
     } else if (what.rfind("Array should contain no fewer than", 0) == 0) {
       add(value_mark(l.ptr), name + " must list at least " + num("minItems") + " item(s)");
-    } else if (what.rfind("String should be no fewer than", 0) == 0) {
+    } else if (what.rfind("Elements at indexes", 0) == 0) {
+      add(value_mark(l.ptr), name + " lists a value twice");
+    } else if (what.rfind("String should be no fewer than", 0) == 0 || what.rfind("Failed to match regex", 0) == 0) {
       add(value_mark(l.ptr), name + " must not be empty");
+    } else if (what.rfind("String should be no more than", 0) == 0) {
+      add(value_mark(l.ptr), name + " is longer than " + num("maxLength") + " characters (the limit)");
+    } else if (what.rfind("Object should have no more than", 0) == 0) {
+      add(value_mark(l.ptr), name + " has more than " + num("maxProperties") + " entries (the limit)");
     } else if (what.rfind("Object should have no fewer than", 0) == 0) {
       add(value_mark(l.ptr), name + " needs at least " + num("minProperties") + " entry");
     } else {
@@ -336,11 +435,37 @@ class Reporter {
   SourceMark at_start() const { return {file_, 1, 1}; }
 
  private:
+  std::vector<std::string> known_keys(const Location& l) const {
+    std::vector<std::string> known;
+    for (const ordered* s : l.schemas)
+      if (s->contains("properties"))
+        for (const auto& [k, v] : (*s)["properties"].items())
+          if (std::find(known.begin(), known.end(), k) == known.end()) known.push_back(k);
+    return known;
+  }
+
+  // The types a value may have there: of the typed schemas, the branches of an anyOf, and an
+  // if's type (a mapping, say, whose then-branch is the mapping's schema).
+  std::vector<std::string> allowed_types(const Location& l) const {
+    std::vector<std::string> types;
+    auto add_type = [&](const ordered& t) {
+      for (const auto& x : t.is_array() ? t : ordered::array({t}))
+        if (x.is_string() && std::find(types.begin(), types.end(), type_name(x.get<std::string>())) == types.end())
+          types.push_back(type_name(x.get<std::string>()));
+    };
+    for (const ordered* s : l.schemas) {
+      if (s->contains("type")) add_type((*s)["type"]);
+      if (s->contains("anyOf"))
+        for (const auto& b : (*s)["anyOf"])
+          if (const ordered* r = resolve(schema_doc_, &b); r && r->contains("type")) add_type((*r)["type"]);
+      if (s->contains("if") && (*s)["if"].is_object() && (*s)["if"].contains("type")) add_type((*s)["if"]["type"]);
+    }
+    return types;
+  }
+
   // valijson names only the first unknown key of an object; report every one, at the key.
   void unknown_keys(const Location& l, const std::string& in, const std::string& first) {
-    std::vector<std::string> known;
-    if (l.schema && l.schema->contains("properties"))
-      for (const auto& [k, v] : (*l.schema)["properties"].items()) known.push_back(k);
+    const std::vector<std::string> known = known_keys(l);
     const std::string expected = known.empty() ? "" : " (expected " + join(known) + ")";
     bool any = false;
     if (l.value && l.value->is_object())
@@ -350,6 +475,24 @@ class Reporter {
           any = true;
         }
     if (!any) add(value_mark(l.ptr), "unknown key '" + first + "'" + in + expected);
+  }
+
+  // Keys matching a pattern whose schema is false.
+  void pattern_keys(const Location& l, const std::string& in, const std::string& pattern) {
+    const std::vector<std::string> known = known_keys(l);
+    const std::string expected = known.empty() ? "" : " (expected " + join(known) + " or an input)";
+    bool any = false;
+    try {
+      const std::regex r(pattern);
+      if (l.value && l.value->is_object())
+        for (const auto& [k, v] : l.value->items())
+          if (std::regex_search(k, r)) {
+            add(key_mark(l.ptr + "/" + pointer_token(k)), "unknown key '" + k + "'" + in + expected);
+            any = true;
+          }
+    } catch (const std::regex_error&) {
+    }
+    if (!any) add(value_mark(l.ptr), "a key" + in + " is not allowed");
   }
 
   static std::string join(const std::vector<std::string>& xs) {
