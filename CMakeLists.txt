@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(ACTIVA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ACTIVA_TSAN "Build with ThreadSanitizer (tools/test.sh builds only the manager tests so)" OFF)
 option(ACTIVA_BUILD_BENCH "Build build/activa_bench" ON)
 
 # Warnings are errors for our code only; third-party headers come in as SYSTEM includes.
@@ -23,6 +24,11 @@ if(ACTIVA_SANITIZE)
   # maybe-uninitialized; the release build keeps the warning.
   target_compile_options(activa_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(ACTIVA_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+  target_compile_options(activa_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-tsan>)
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -40,6 +46,9 @@ foreach(m core imgproc imgcodecs)
   list(APPEND OpenCV_LIBS opencv_${m})
 endforeach()
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+# The Manager's HTTP server and client (Debian's libcpp-httplib-dev, a compiled library whose
+# pkg-config flags must match how it was built).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)

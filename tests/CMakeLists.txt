@@ -15,5 +15,10 @@ foreach(area IN LISTS areas)
   target_compile_definitions(${target} PRIVATE
     ACTIVA_SOURCE_DIR="${ACTIVA_SOURCE_DIR}"
     ACTIVA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  if(area STREQUAL "manager")
+    target_link_libraries(${target} PRIVATE PkgConfig::HTTPLIB)  # raw HTTP requests (Origin, bodies)
+    target_compile_definitions(${target} PRIVATE ACTIVA_BINARY="$<TARGET_FILE:activa>")  # `activa push` end to end
+    add_dependencies(${target} activa)
+  endif()
   gtest_discover_tests(${target} WORKING_DIRECTORY ${ACTIVA_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endforeach()

@@ -1,8 +1,15 @@
+# The Manager (paper section 6): the server in every engine host, and the client of push/status.
+file(GLOB manager_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/manager/*.cpp)
+add_library(activa_manager STATIC ${manager_srcs})
+target_include_directories(activa_manager PUBLIC ${ACTIVA_SOURCE_DIR})
+target_link_libraries(activa_manager PUBLIC activa_language activa_platform activa_vision
+  PRIVATE PkgConfig::HTTPLIB activa_warnings)
+
 # The closed-loop runner is a library: `activa sim`, the acceptance tests and the benchmarks use it.
 file(GLOB runner_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runner/*.cpp)
 add_library(activa_runner STATIC ${runner_srcs})
 target_include_directories(activa_runner PUBLIC ${ACTIVA_SOURCE_DIR})
-target_link_libraries(activa_runner PUBLIC activa_language activa_platform activa_vision PRIVATE activa_warnings)
+target_link_libraries(activa_runner PUBLIC activa_language activa_platform activa_vision activa_manager PRIVATE activa_warnings)
 target_compile_definitions(activa_runner PRIVATE ACTIVA_SOURCE_DIR="${ACTIVA_SOURCE_DIR}")
 
 file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)

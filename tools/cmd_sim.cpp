@@ -4,6 +4,7 @@
 #include <random>
 
 #include "tools/command.hpp"
+#include "tools/manager/access.hpp"
 #include "tools/runner/sim_run.hpp"
 #include "tools/runner/summary.hpp"
 
@@ -21,9 +22,18 @@ struct SimArgs {
   bool no_watch = false;
   bool until_goal = false;
   double frames_every = 0;
+  std::string manager = "127.0.0.1:7070";
+  std::string manager_token_file;
+  double speed = -1;  // -1: real time with the Manager, as fast as it goes without
 };
 
 int run(const SimArgs& a) {
+  std::string error;
+  const auto listen = manager::parse_listen_address(a.manager, error);
+  if (!listen) {
+    std::cerr << error << "\n";
+    return 2;
+  }
   platform::Scenario sc;
   if (!a.scenario.empty()) {
     auto loaded = platform::load_scenario(a.scenario);
@@ -54,6 +64,24 @@ int run(const SimArgs& a) {
   }
   o.run.realtime = a.realtime;
   o.run.progress = &std::cout;
+  if (!listen->off) {
+    // A person drives the Manager: real time unless told otherwise, paced by the Manager so
+    // that its speed control and pause work.
+    manager::ManagerOptions m;
+    m.listen = *listen;
+    m.token_file = a.manager_token_file;
+    m.speed = a.speed >= 0 ? a.speed : 1.0;
+    o.run.realtime = false;
+    o.manager = m;
+    o.on_manager = [](const manager::ManagerSession& s, const std::string& note) {
+      if (!note.empty()) std::cout << note << "\n";
+      std::cout << "manager: " << s.url_with_token() << "\n"
+                << "  curl -H 'Authorization: Bearer " << s.token() << "' " << s.url() << "api/v1/components\n"
+                << std::flush;  // at once, also into a pipe or a file
+    };
+  } else if (a.speed > 0) {
+    o.run.realtime = true;
+  }
   std::cout << "robot at (" << sc.robot_pose.x() << ", " << sc.robot_pose.y() << ", " << sc.robot_pose.z()
             << " rad), ball at (" << sc.ball.x() << ", " << sc.ball.y() << "), " << sc.duration << " s\n";
   const SimRunResult r = run_sim(sc, o);
@@ -80,6 +108,10 @@ const CommandRegistrar reg([](CLI::App& app) {
   sub->add_flag("--realtime", a->realtime, "pace at wall-clock speed");
   sub->add_flag("--no-watch", a->no_watch, "do not hot-reload edited behaviour files");
   sub->add_flag("--until-goal", a->until_goal, "stop at the first goal");
+  sub->add_option("--manager", a->manager, "the Manager's address ADDR:PORT (port 0: any free one), or off")
+      ->capture_default_str();
+  sub->add_option("--manager-token-file", a->manager_token_file, "read the Manager's token from this file (default: a random one)");
+  sub->add_option("--speed", a->speed, "times real time (0: as fast as it goes); default 1 with the Manager, 0 without");
   sub->callback([a] { exit_code() = run(*a); });
 });
 

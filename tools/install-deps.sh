@@ -10,6 +10,7 @@ pkgs=(
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libvalijson-dev  # JSON Schema validation of behaviour files
   libcli11-dev             # command line of build/activa
+  libcpp-httplib-dev       # the Manager's HTTP server and the client of activa push / status
 )
 missing=()
 for p in "${pkgs[@]}"; do

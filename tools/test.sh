@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs every test twice: a normal Release build (build/)
-# and an AddressSanitizer + UBSan build (build-asan/). Exits non-zero on any failure.
+# and an AddressSanitizer + UBSan build (build-asan/); then the Manager's tests, whose threads
+# hand commands and snapshots to the control loop, a third time under ThreadSanitizer
+# (build-tsan/, only the targets they need). Exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
@@ -12,3 +14,6 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACTIVA_SANITIZE=ON 
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs"
+cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACTIVA_TSAN=ON -DACTIVA_BUILD_BENCH=OFF
+cmake --build build-tsan -j"$jobs" --target activa_manager_tests
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/tests/activa_manager_tests

@@ -47,13 +47,44 @@ int Component::output_index(std::string_view name) const { return index_of(outpu
 
 void Component::set_input(int i, double v) {
   const auto k = static_cast<std::size_t>(i);
+  InputState& s = input_state_[k];
+  const int writer = writer_ ? *writer_ : kWrittenByNobody;
+  if (s.overridden) {  // the manager's value wins while it is set; the holders' is kept underneath
+    s.under = input_specs_[k].coerce(v);
+    s.under_writer = writer;
+    return;
+  }
   inputs_[k] = input_specs_[k].coerce(v);
+  s.writer = writer;
+}
+
+void Component::override_input(int i, double v) {
+  const auto k = static_cast<std::size_t>(i);
+  InputState& s = input_state_[k];
+  if (!s.overridden) {
+    s.under = inputs_[k];
+    s.under_writer = s.writer;
+    s.overridden = true;
+  }
+  inputs_[k] = input_specs_[k].coerce(v);
+  s.writer = kWrittenByManager;
+}
+
+void Component::release_input(int i) {
+  const auto k = static_cast<std::size_t>(i);
+  InputState& s = input_state_[k];
+  if (!s.overridden) return;
+  s.overridden = false;
+  inputs_[k] = s.under;  // what the holders wrote meanwhile, or the value from before
+  s.writer = s.under_writer;
 }
 
 int Component::declare_input(PortSpec spec) {
   if (input_index(spec.name) >= 0) throw std::logic_error(name_ + ": input '" + spec.name + "' declared twice");
   inputs_.push_back(spec.coerce(spec.def));
+  input_state_.push_back({});
   input_specs_.push_back(std::move(spec));
+  ++ports_version_;
   return static_cast<int>(input_specs_.size() - 1);
 }
 
@@ -61,6 +92,7 @@ int Component::declare_output(PortSpec spec) {
   if (output_index(spec.name) >= 0) throw std::logic_error(name_ + ": output '" + spec.name + "' declared twice");
   outputs_.push_back(spec.type == PortType::Number ? 0.0 : spec.coerce(spec.def));
   output_specs_.push_back(std::move(spec));
+  ++ports_version_;
   return static_cast<int>(output_specs_.size() - 1);
 }
 
@@ -69,15 +101,18 @@ void Component::clear_ports() {
   output_specs_.clear();
   inputs_.clear();
   outputs_.clear();
+  input_state_.clear();
+  ++ports_version_;
 }
 
 void Component::set_default_rate(double hz) {
-  const bool overridden = rate_hz_ != default_rate_hz_;
   default_rate_hz_ = hz;
-  if (!overridden) {
-    rate_hz_ = hz;
-    period_ = rate_period(hz);
-  }
+  update_rate();
+}
+
+void Component::update_rate() {
+  rate_hz_ = manager_rate_hz_ > 0 ? manager_rate_hz_ : behavior_rate_hz_ > 0 ? behavior_rate_hz_ : default_rate_hz_;
+  period_ = rate_period(rate_hz_);
 }
 
 

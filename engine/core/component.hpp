@@ -21,6 +21,7 @@
 
 #include "engine/core/clock.hpp"
 #include "engine/core/context.hpp"
+#include "engine/core/machine.hpp"
 #include "engine/core/port.hpp"
 
 namespace activa {
@@ -165,8 +166,12 @@ class Component {
   Component& operator=(const Component&) = delete;
 
   const std::string& name() const { return name_; }
-  double rate_hz() const { return rate_hz_; }
+  double default_rate_hz() const { return default_rate_hz_; }
+  double rate_hz() const { return rate_hz_; }  // in force: the manager's, else a holder's, else the default
+  double behavior_rate_hz() const { return behavior_rate_hz_; }  // a holder's override ($rate_hz), 0 if none
+  double manager_rate_hz() const { return manager_rate_hz_; }    // the manager's override, 0 if none
   Nanos period() const { return period_; }
+  int id() const { return id_; }  // index in the engine's components, -1 before it is added
 
   // Port declarations and generic access by index: what FSMs, tools and tests use.
   const std::vector<PortSpec>& inputs() const { return input_specs_; }
@@ -175,7 +180,25 @@ class Component {
   int output_index(std::string_view name) const;
   double input(int i) const { return inputs_[static_cast<std::size_t>(i)]; }
   double output(int i) const { return outputs_[static_cast<std::size_t>(i)]; }
-  void set_input(int i, double v);  // coerced to the port's domain
+  // A modulation, coerced to the port's domain. While the manager overrides the input, the
+  // write is kept underneath (shown, and restored when the override is released).
+  void set_input(int i, double v);
+
+  // Who wrote an input last: a component's id(), or one of these.
+  static constexpr int kWrittenByNobody = -1;  // its default, or the host outside any component
+  static constexpr int kWrittenByManager = -2;
+  int input_writer(int i) const { return input_state_[static_cast<std::size_t>(i)].writer; }
+  bool input_overridden(int i) const { return input_state_[static_cast<std::size_t>(i)].overridden; }
+  // While overridden: what the holders wrote last, and who.
+  double input_underneath(int i) const { return input_state_[static_cast<std::size_t>(i)].under; }
+  int input_underneath_writer(int i) const { return input_state_[static_cast<std::size_t>(i)].under_writer; }
+  // Changes whenever the ports are declared again (a reloaded state machine), so tools know
+  // their copy of the ports is stale.
+  std::uint64_t ports_version() const { return ports_version_; }
+
+  // A state machine shows its shape and where it is; other components return false.
+  virtual bool machine_structure(MachineStructure&) const { return false; }
+  virtual bool machine_status(MachineStatus&) const { return false; }
 
   // The children this component may activate, by name (for checkers and the engine's wiring).
   struct ChildDecl {
@@ -253,12 +276,26 @@ class Component {
   double default_rate_hz_;
   double rate_hz_;
   Nanos period_;
+  struct InputState {
+    int writer = kWrittenByNobody;
+    bool overridden = false;
+    double under = 0;
+    int under_writer = kWrittenByNobody;
+  };
+  void override_input(int i, double v);  // by the engine, for the manager
+  void release_input(int i);
+  void update_rate();
+
+  double behavior_rate_hz_ = 0, manager_rate_hz_ = 0;
   std::vector<PortSpec> input_specs_, output_specs_;
   std::vector<double> inputs_, outputs_;
+  std::vector<InputState> input_state_;
+  std::uint64_t ports_version_ = 0;
   std::vector<ChildDecl> child_decls_;
 
   // Run-time state, owned by the engine.
   Engine* engine_ = nullptr;
+  const int* writer_ = nullptr;  // the engine's Engine::writer(), read by set_input
   int id_ = -1;
   int holders_ = 0;
   std::vector<Edge> children_;

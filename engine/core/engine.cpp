@@ -9,16 +9,56 @@
 
 namespace activa {
 
+namespace {
+// The manager as a holder: never stepped, never in the engine's components, always active.
+struct ManagerHolder final : Component {
+  ManagerHolder() : Component("Manager", 0) {}
+  void step(const Context&) override {}
+};
+}  // namespace
+
 Engine::Engine(const Clock& clock, EngineOptions options)
     : clock_(clock),
       options_(options),
-      base_period_(options.base_rate_hz > 0 ? seconds_to_nanos(1.0 / options.base_rate_hz) : 0) {
+      base_period_(options.base_rate_hz > 0 ? seconds_to_nanos(1.0 / options.base_rate_hz) : 0),
+      manager_(std::make_unique<ManagerHolder>()) {
   if (!options_.cost_clock) options_.cost_clock = &tsc_nanos;
+  manager_->engine_ = this;
+  manager_->holders_ = 1;
 }
 
 Engine::~Engine() {
   // Stop the tree from the top so every on_stop runs while its children still exist.
+  while (!manager_->children_.empty()) unhold(manager_.get(), *manager_->children_.back().child);
   while (!root_children_.empty()) unhold(nullptr, *root_children_.back().child);
+}
+
+std::uint64_t Engine::shape_version() const {
+  std::uint64_t v = components_.size();  // both only grow, so the sum changes with either
+  for (const auto& c : components_) v += c->ports_version_;
+  return v;
+}
+
+void Engine::override_input(Component& c, int input, double v) { c.override_input(input, v); }
+void Engine::release_input(Component& c, int input) { c.release_input(input); }
+
+void Engine::set_manager_rate(Component& c, double hz) {
+  const double rate = hz > 0 || hz != hz ? hz : 0;
+  rate_period(rate);  // throws before changing anything
+  c.manager_rate_hz_ = rate;
+  c.update_rate();
+}
+
+void Engine::reset_stats(Component& c) {
+  // The counters start again; the current activation and its schedule go on.
+  const std::uint64_t activations = c.active() ? 1 : 0;
+  c.stats_ = StepStats{};
+  c.stats_.activations = activations;
+}
+
+void Engine::reset_stats() {
+  for (const auto& c : components_) reset_stats(*c);
+  cycle_overruns_ = 0;
 }
 
 Component& Engine::add(std::unique_ptr<Component> c) {
@@ -26,6 +66,7 @@ Component& Engine::add(std::unique_ptr<Component> c) {
   if (c->name().empty()) throw std::invalid_argument("Engine::add: a component without a name (register it, or name it)");
   if (find(c->name())) throw std::invalid_argument("Engine::add: a component named '" + c->name() + "' exists");
   c->engine_ = this;
+  c->writer_ = &writer_;
   c->id_ = static_cast<int>(components_.size());
   components_.push_back(std::move(c));
   unwired_ = true;
@@ -62,6 +103,7 @@ void Engine::wire() {
     c->children_.reserve(n);
   }
   root_children_.reserve(n);
+  manager_->children_.reserve(n);
   order_.reserve(n);
   pending_modulators_.resize(n);
   placed_.resize(n);
@@ -70,10 +112,10 @@ void Engine::wire() {
 }
 
 void Engine::set_rate(Component& c, double hz) {
-  const double rate = hz > 0 || hz != hz ? hz : c.default_rate_hz_;  // NaN is rejected, not a reset
-  const Nanos period = rate_period(rate);  // throws before changing anything
-  c.rate_hz_ = rate;
-  c.period_ = period;
+  const double rate = hz > 0 || hz != hz ? hz : 0;  // NaN is rejected, not a reset
+  rate_period(rate);  // throws before changing anything
+  c.behavior_rate_hz_ = rate;
+  c.update_rate();
 }
 
 Context Engine::context_for(const Component& c, Nanos now) const {
@@ -118,23 +160,29 @@ void Engine::start(Component& c) {
   c.stats_.runs_this_activation = 0;
   c.stats_.first_run = c.stats_.last_run = -1;
   c.next_due_ = now;  // due at once: a started component acts in the cycle it was started in
+  const int writer = writer_;
+  writer_ = c.id_;
   try {
     c.on_start(context_for(c, now));
   } catch (const std::exception& e) {
     c.stats_.errors++;
     report_error(c, e.what());
   }
+  writer_ = writer;
 }
 
 void Engine::stop(Component& c) {
   // on_stop sees its children still active (to command them a last time), then they go.
   ++c.holders_;  // keep it "active" while on_stop runs so it may still modulate children
+  const int writer = writer_;
+  writer_ = c.id_;
   try {
     c.on_stop(context_for(c, clock_.now()));
   } catch (const std::exception& e) {
     c.stats_.errors++;
     report_error(c, e.what());
   }
+  writer_ = writer;
   --c.holders_;
   while (!c.children_.empty()) unhold(&c, *c.children_.back().child);
 }
@@ -143,12 +191,14 @@ void Engine::stop(Component& c) {
 // one clock read per body instead of two (the loop's few ns between bodies go to the next one).
 void Engine::run_body(Component& c, Nanos now, Nanos& mark) {
   const Context ctx = context_for(c, now);
+  writer_ = c.id_;
   try {
     c.step(ctx);
   } catch (const std::exception& e) {
     c.stats_.errors++;
     report_error(c, e.what());
   }
+  writer_ = Component::kWrittenByNobody;
   StepStats& s = c.stats_;
   if (options_.profile) {
     const Nanos t = options_.cost_clock();
@@ -239,6 +289,7 @@ void Engine::rebuild_order() {
     for (const auto& e : c->children_)
       if (e.role == Role::Modulated) pending_modulators_[static_cast<std::size_t>(e.child->id_)]++;
   for (const auto& e : root_children_) visit(*e.child);
+  for (const auto& e : manager_->children_) visit(*e.child);
   // Whatever a cycle of activations kept from being placed runs last, rather than never.
   for (const auto& c : components_)
     if (c->active() && !placed_[static_cast<std::size_t>(c->id_)]) visit(*c);
@@ -250,6 +301,8 @@ void Engine::snapshot(Snapshot& out) const {
   out.cycle_overruns = cycle_overruns_;
   out.root.clear();
   for (const auto& e : root_children_) out.root.push_back(e.child->id_);
+  out.manager.clear();
+  for (const auto& e : manager_->children_) out.manager.push_back(e.child->id_);
   out.components.resize(components_.size());
   for (std::size_t i = 0; i < components_.size(); ++i) {
     const Component& c = *components_[i];

@@ -41,6 +41,7 @@ class Engine {
   void activate(Component& c) { hold(nullptr, c, Role::Provider); }
   void activate(std::string_view name);
   void release(Component& c) { unhold(nullptr, c); }
+  const std::vector<Component::Edge>& root_held() const { return root_children_; }
 
   // Lets every component load what it needs before the control loop starts (once the services
   // are provided), so the first cycles do not pay for it.
@@ -54,8 +55,30 @@ class Engine {
   const Clock& clock() const { return clock_; }
   const EngineOptions& options() const { return options_; }
 
-  // Rate override (the paper's component debugging tool); hz <= 0 restores the default.
+  // A holder's rate override (a state's $rate_hz); hz <= 0 restores the default.
   void set_rate(Component& c, double hz);
+
+  // The Manager (paper section 6, component debugging) is a holder of its own: what it
+  // activates stays active while it holds it, and releasing it releases only the manager's
+  // hold, never what the behaviour holds. Its overrides win while they are set: an input's
+  // value over every holder's writes, a rate over the default and a holder's override.
+  // Called by the control loop only (the manager's commands are applied at a cycle boundary).
+  const Component& manager() const { return *manager_; }
+  void manager_hold(Component& c) { hold(manager_.get(), c, Role::Provider); }
+  void manager_release(Component& c) { unhold(manager_.get(), c); }
+  bool manager_holds(const Component& c) const { return manager_->holds(c); }
+  void override_input(Component& c, int input, double v);
+  void release_input(Component& c, int input);
+  void set_manager_rate(Component& c, double hz);  // hz <= 0 removes the override
+  void reset_stats(Component& c);
+  void reset_stats();  // every component's, and the count of overrun cycles
+
+  // The component whose body or hook runs now (it is writing any modulation that happens),
+  // or Component::kWrittenByNobody.
+  int writer() const { return writer_; }
+  // Changes when a component is added or declares its ports again (a reload), so a copy of
+  // the components' ports taken for another thread knows it is stale.
+  std::uint64_t shape_version() const;
 
   // Services visible to components through Context::get<T>().
   template <class T>
@@ -97,6 +120,7 @@ class Engine {
   Services services_;
   std::vector<std::unique_ptr<Component>> components_;
   std::vector<Component::Edge> root_children_;
+  std::unique_ptr<Component> manager_;  // holds what the manager activated; always active
   std::vector<ActivationObserver> observers_;
   std::vector<ErrorObserver> error_observers_;
 
@@ -108,6 +132,7 @@ class Engine {
   int depth_ = 0;  // nesting of hold/unhold, to rebuild only once
   std::uint64_t cycle_ = 0;
   std::uint64_t cycle_overruns_ = 0;
+  int writer_ = Component::kWrittenByNobody;
 };
 
 }  // namespace activa

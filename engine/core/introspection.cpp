@@ -44,6 +44,8 @@ std::string to_text(const Snapshot& s) {
   o << buf;
   std::vector<int> path;
   for (int r : s.root) tree(o, s, r, 0, path);
+  if (!s.manager.empty()) o << "held by the manager:\n";
+  for (int r : s.manager) tree(o, s, r, 1, path);
   o << "component            active  runs      mean_us   max_us   overruns late  rate_hz\n";
   for (const auto& c : s.components) {
     std::snprintf(buf, sizeof buf, "%-20.*s %-7s %-9llu %-9.2f %-8.2f %-8llu %-5llu %.1f\n",

@@ -35,7 +35,8 @@ struct ComponentSnapshot {
 struct Snapshot {
   Nanos time = 0;
   std::uint64_t cycle = 0, cycle_overruns = 0;
-  std::vector<int> root;  // components the root holds
+  std::vector<int> root;     // components the root holds
+  std::vector<int> manager;  // components the manager holds
   std::vector<ComponentSnapshot> components;
 };
 

@@ -55,6 +55,9 @@ class BehaviorLibrary {
 
   std::uint64_t generation() const { return generation_.load(); }
   const std::vector<std::string>& paths() const { return paths_; }
+  // The engine's C++ components, as the files are checked against them (fixed at construction,
+  // so any thread may read it).
+  const Catalogue& native_catalogue() const { return base_; }
   FsmComponent* find(const std::string& component) const;
 
  private:

@@ -2,6 +2,7 @@
 
 #include <lua.hpp>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "engine/language/behavior_events.hpp"
@@ -24,15 +25,22 @@ void FsmComponent::adopt_ports(const FsmProgram& program) {
 void FsmComponent::declare_ports(const FsmProgram& program, const std::vector<double>* keep) {
   // Across a reload a param keeps a value someone set (a parent's modulation); one still at its
   // old default takes the new default, so editing a default takes effect.
-  std::vector<std::pair<std::string, double>> old;
+  // A manager override stays in force across a reload, as it would across any other change.
+  std::vector<std::pair<std::string, double>> old, overridden;
   if (keep)
-    for (std::size_t i = 0; i < inputs().size(); ++i)
-      if ((*keep)[i] != inputs()[i].coerce(inputs()[i].def)) old.emplace_back(inputs()[i].name, (*keep)[i]);
+    for (std::size_t i = 0; i < inputs().size(); ++i) {
+      const int k = static_cast<int>(i);
+      const double written = input_overridden(k) ? input_underneath(k) : (*keep)[i];
+      if (written != inputs()[i].coerce(inputs()[i].def)) old.emplace_back(inputs()[i].name, written);
+      if (input_overridden(k)) overridden.emplace_back(inputs()[i].name, (*keep)[i]);
+    }
   clear_ports();
   for (const auto& p : program.params) declare_input(p);
   for (const auto& o : program.outputs) declare_output(o);
   for (const auto& [name, v] : old)
     if (const int i = input_index(name); i >= 0) set_input(i, v);
+  for (const auto& [name, v] : overridden)
+    if (const int i = input_index(name); i >= 0 && engine()) engine()->override_input(*this, i, v);
   ports_of_ = &program;
   state_out_ = output_index("state");
   state_time_out_ = output_index("state_time");
@@ -139,8 +147,9 @@ bool FsmComponent::guard(const FsmProgram::Expr& e, const Context& ctx) {
   return v;
 }
 
-bool FsmComponent::fires(const FsmProgram::Transition& t, Nanos& since, const Context& ctx) {
+bool FsmComponent::fires(const FsmProgram::Transition& t, Nanos& since, signed char& value, const Context& ctx) {
   const bool v = guard(t.guard, ctx);
+  value = v ? 1 : 0;
   if (t.hold <= 0) return v;
   if (!v) {
     since = -1;
@@ -180,7 +189,12 @@ void FsmComponent::enter_from(const FsmProgram::State* from, const std::string& 
   state_ = s;
   entered_at_ = ctx.now();
   hold_state_.assign(p.states[static_cast<std::size_t>(s)].transitions.size(), -1);
+  state_values_.assign(hold_state_.size(), MachineStatus::kNotEvaluated);
   for (auto& h : hold_any_) h = -1;
+  MachineStatus::Record& r = recent_[recent_count_++ % kRecent];
+  r.from.assign(from_name);
+  r.to.assign(p.states[static_cast<std::size_t>(s)].name);
+  r.t = ctx.now();
   transfer(from, p.states[static_cast<std::size_t>(s)], true);
   if (const auto* events = ctx.find<BehaviorEvents>(); events && events->on_transition)
     events->on_transition(*this, from_name, state_name());
@@ -191,6 +205,7 @@ void FsmComponent::enter_from(const FsmProgram::State* from, const std::string& 
 void FsmComponent::on_start(const Context& ctx) {
   state_ = -1;
   hold_any_.assign(program_->any.size(), -1);
+  any_values_.assign(program_->any.size(), MachineStatus::kNotEvaluated);
   enter(program_->initial, ctx);
 }
 
@@ -246,20 +261,22 @@ void FsmComponent::step(const Context& ctx) {
   bind(ctx);
   // Any-state transitions first, so a safety transition (Fallen) cannot be shadowed.
   bool fired = false;
+  for (auto& v : any_values_) v = MachineStatus::kNotEvaluated;
+  for (auto& v : state_values_) v = MachineStatus::kNotEvaluated;
   for (std::size_t i = 0; i < p.any.size() && !fired; ++i) {
     const auto& t = p.any[i];
     if (t.to == state_ || t.to < 0) {
       hold_any_[i] = -1;
       continue;  // already there: an any-transition does not re-enter its own target
     }
-    if (fires(t, hold_any_[i], ctx)) {
+    if (fires(t, hold_any_[i], any_values_[i], ctx)) {
       enter(t.to, ctx);
       fired = true;
     }
   }
   const auto& trans = p.states[static_cast<std::size_t>(state_)].transitions;
   for (std::size_t i = 0; i < trans.size() && !fired; ++i)
-    if (trans[i].to >= 0 && fires(trans[i], hold_state_[i], ctx)) {
+    if (trans[i].to >= 0 && fires(trans[i], hold_state_[i], state_values_[i], ctx)) {
       enter(trans[i].to, ctx);
       fired = true;
     }
@@ -299,9 +316,11 @@ std::shared_ptr<FsmProgram> FsmComponent::swap(std::shared_ptr<FsmProgram> progr
   const FsmProgram::State* from = state_ >= 0 ? &old->states[static_cast<std::size_t>(state_)] : nullptr;
   const int kept = from ? program_->state_index(from->name) : -1;
   hold_any_.assign(program_->any.size(), -1);
+  any_values_.assign(program_->any.size(), MachineStatus::kNotEvaluated);
   if (kept >= 0) {
     state_ = kept;  // same state, same time in state: never exited and re-entered
     hold_state_.assign(program_->states[static_cast<std::size_t>(kept)].transitions.size(), -1);
+    state_values_.assign(hold_state_.size(), MachineStatus::kNotEvaluated);
     transfer(from, program_->states[static_cast<std::size_t>(kept)], false);
   } else {
     const std::string from_name = from ? from->name : std::string();
@@ -310,6 +329,48 @@ std::shared_ptr<FsmProgram> FsmComponent::swap(std::shared_ptr<FsmProgram> progr
   }
   set_output(state_out_, state_);
   return old;
+}
+
+bool FsmComponent::machine_structure(MachineStructure& out) const {
+  const FsmProgram& p = *program_;
+  auto transition = [&](const FsmProgram::Transition& t) {
+    MachineStructure::Transition o;
+    o.to = t.to >= 0 ? p.states[static_cast<std::size_t>(t.to)].name : std::string();
+    o.when = t.guard.text;
+    o.hold = t.hold;
+    o.line = t.guard.mark.line;
+    return o;
+  };
+  out = MachineStructure{};
+  out.file = p.file;
+  out.initial = p.states.empty() ? std::string() : p.states[static_cast<std::size_t>(p.initial)].name;
+  for (const auto& t : p.any) out.any.push_back(transition(t));
+  for (const auto& s : p.states) {
+    MachineStructure::State& o = out.states.emplace_back();
+    o.name = s.name;
+    for (const auto& a : s.activations) o.activates.push_back(a.component);
+    for (const auto& t : s.transitions) o.transitions.push_back(transition(t));
+  }
+  return true;
+}
+
+// Every cycle for the Manager's snapshot: assignments reuse the storage, so once the strings
+// and vectors have grown to their size this allocates nothing.
+bool FsmComponent::machine_status(MachineStatus& out) const {
+  out.state = active() ? state_ : -1;
+  out.state_name.assign(out.state >= 0 ? state_name() : std::string_view());
+  out.entered_at = entered_at_;
+  out.any_guards.assign(any_values_.begin(), any_values_.end());
+  out.state_guards.assign(state_values_.begin(), state_values_.end());
+  const std::size_t n = std::min(recent_count_, kRecent);
+  out.recent.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const MachineStatus::Record& r = recent_[(recent_count_ - n + i) % kRecent];
+    out.recent[i].from.assign(r.from);
+    out.recent[i].to.assign(r.to);
+    out.recent[i].t = r.t;
+  }
+  return true;
 }
 
 }  // namespace activa

@@ -5,6 +5,7 @@
 // apply the current state's modulations and compute the outputs.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -35,12 +36,15 @@ class FsmComponent : public Component {
   void on_stop(const Context& ctx) override;
   void step(const Context& ctx) override;
 
+  bool machine_structure(MachineStructure& out) const override;
+  bool machine_status(MachineStatus& out) const override;
+
  private:
   void declare_ports(const FsmProgram& program, const std::vector<double>* keep_params);
   void bind(const Context& ctx);
   void bind_state(const Context& ctx);
   bool guard(const FsmProgram::Expr& e, const Context& ctx);
-  bool fires(const FsmProgram::Transition& t, Nanos& since, const Context& ctx);
+  bool fires(const FsmProgram::Transition& t, Nanos& since, signed char& value, const Context& ctx);
   void enter(int s, const Context& ctx);
   void enter_from(const FsmProgram::State* from, const std::string& from_name, int s, const Context& ctx);
   void apply_modulations(const Context& ctx);
@@ -53,6 +57,10 @@ class FsmComponent : public Component {
   int state_ = -1;
   Nanos entered_at_ = 0;
   std::vector<Nanos> hold_any_, hold_state_;  // since when each held guard has been true, -1 if not
+  std::vector<signed char> any_values_, state_values_;  // each guard's value in the last step
+  static constexpr std::size_t kRecent = 8;
+  std::array<MachineStatus::Record, kRecent> recent_;  // the last transitions, a ring
+  std::size_t recent_count_ = 0;
   int state_out_ = -1, state_time_out_ = -1;
   const FsmProgram* ports_of_ = nullptr;  // the program whose ports are declared
   std::string error_;  // reused buffer for Lua error messages

@@ -27,18 +27,19 @@ void draw_detection(cv::Mat& m, const Detection& d, const cv::Scalar& colour, in
   }
 }
 
-}  // namespace
-
-std::string write_annotation_png(const std::string& path, const YuyvView& frame, const Vision& vision) {
-  if (!frame.check(frame.bytes()).empty()) return path + ": " + frame.check(frame.bytes());
+// The camera image on top and, with what perception made of it, the class image below, the
+// horizon, blobs and detections drawn on both.
+cv::Mat render(const YuyvView& frame, const ClassImage* classes, std::span<const Blob> blobs, const Detections* det) {
   const int w = frame.width, h = frame.height;
-  cv::Mat out(2 * h, w, CV_8UC3);
+  cv::Mat out(det ? 2 * h : h, w, CV_8UC3);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const Rgb c = yuv_to_rgb(frame.at(x, y));
       out.at<cv::Vec3b>(y, x) = {c.b, c.g, c.r};
     }
-  const ClassImage& ci = vision.segmenter().image();
+  if (!det) return out;
+  const ClassImage& ci = *classes;
+  out(cv::Rect(0, h, w, h)).setTo(cv::Scalar(0, 0, 0));
   if (ci.width > 0 && ci.image_width == w && ci.image_height == h) {
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
@@ -46,10 +47,9 @@ std::string write_annotation_png(const std::string& path, const YuyvView& frame,
         const cv::Scalar s = bgr_of(ci.at(cx, cy));
         out.at<cv::Vec3b>(h + y, x) = {static_cast<uchar>(s[0]), static_cast<uchar>(s[1]), static_cast<uchar>(s[2])};
       }
-    for (const Blob& b : vision.segmenter().blobs())
-      cv::rectangle(out, {b.x0, h + b.y0}, {b.x1, h + b.y1}, {128, 0, 128}, 1);
+    for (const Blob& b : blobs) cv::rectangle(out, {b.x0, h + b.y0}, {b.x1, h + b.y1}, {128, 0, 128}, 1);
   }
-  const Detections& d = vision.detections();
+  const Detections& d = *det;
   for (int off : {0, h}) {
     if (d.horizon.valid) {
       for (std::size_t i = 0; i + 1 < d.horizon.hull.size(); ++i)
@@ -65,12 +65,39 @@ std::string write_annotation_png(const std::string& path, const YuyvView& frame,
   // A log that kept every second row (640x240 of a 640x480 camera) looks squashed: show its rows
   // twice so a person sees the scene's proportions (pixel coordinates stay those of the frame).
   if (w >= 5 * h / 2) cv::resize(cv::Mat(out), out, {w, 4 * h}, 0, 0, cv::INTER_NEAREST);
+  return out;
+}
+
+}  // namespace
+
+std::string write_annotation_png(const std::string& path, const YuyvView& frame, const Vision& vision) {
+  if (!frame.check(frame.bytes()).empty()) return path + ": " + frame.check(frame.bytes());
+  const cv::Mat out = render(frame, &vision.segmenter().image(), vision.segmenter().blobs(), &vision.detections());
   try {
     if (!cv::imwrite(path, out)) return path + ": cannot write PNG";
   } catch (const cv::Exception& e) {
     return path + ": cannot write PNG: " + e.what();
   }
   return {};
+}
+
+void Overlay::copy_from(const Vision& vision) {
+  classes = vision.segmenter().image();
+  blobs.assign(vision.segmenter().blobs().begin(), vision.segmenter().blobs().end());
+  detections = vision.detections();
+}
+
+std::vector<std::uint8_t> annotation_png(const YuyvView& frame, const Overlay* overlay) {
+  std::vector<std::uint8_t> png;
+  if (!frame.check(frame.bytes()).empty()) return png;
+  const cv::Mat out = overlay ? render(frame, &overlay->classes, overlay->blobs, &overlay->detections)
+                              : render(frame, nullptr, {}, nullptr);
+  try {
+    cv::imencode(".png", out, png);
+  } catch (const cv::Exception&) {
+    png.clear();
+  }
+  return png;
 }
 
 }  // namespace activa::perception

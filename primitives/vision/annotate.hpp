@@ -3,7 +3,9 @@
 // Frames logged with every second row (640x240) are shown with each row twice.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "primitives/vision/vision.hpp"
 
@@ -12,5 +14,18 @@ namespace activa::perception {
 // Writes a PNG of the last frame `vision` processed, the camera image on top and the class
 // image below it, both at the frame's size. Returns an empty string or "file: message".
 std::string write_annotation_png(const std::string& path, const YuyvView& frame, const Vision& vision);
+
+// What the annotation draws over a frame, copied out of the pipeline so that it can be drawn
+// later on another thread (the Manager's camera view). Copying reuses the storage.
+struct Overlay {
+  ClassImage classes;
+  std::vector<Blob> blobs;
+  Detections detections;
+  void copy_from(const Vision& vision);
+};
+
+// The same picture as PNG bytes; without an overlay, the camera image alone. Empty if the
+// frame cannot be drawn.
+std::vector<std::uint8_t> annotation_png(const YuyvView& frame, const Overlay* overlay);
 
 }  // namespace activa::perception

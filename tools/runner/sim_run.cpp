@@ -1,6 +1,8 @@
 #include "tools/runner/sim_run.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdio>
 
 #include "engine/core/engine.hpp"
 #include "platform/sim/simulator.hpp"
@@ -24,7 +26,9 @@ double SimRunResult::first_goal_time() const {
 SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& opt) {
   SimRunResult r;
   RunLog log;  // before the host: the engine reports to it until its very end
+  std::atomic<manager::ManagerSession*> told{nullptr};  // the file watcher's thread tells the Manager too
   EngineHost host(EngineOptions{100.0});
+  std::unique_ptr<manager::ManagerSession> mgr;  // after the host, so it goes first; made with the simulator
   r.diagnostics = host.load_behaviors(opt.behaviors.empty() ? std::vector<std::string>{default_behaviors_dir()}
                                                             : opt.behaviors);
   if (has_errors(r.diagnostics)) return r;
@@ -34,7 +38,11 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
     return r;
   }
   log.attach(host);
-  if (opt.watch) host.watch_behaviors(print_reload);
+  if (opt.watch)
+    host.watch_behaviors([&told](const Diagnostics& d, bool applied_later) {
+      print_reload(d, applied_later);
+      if (auto* m = told.load()) m->reload_report(d);
+    });
 
   platform::sim::Simulator* sim = nullptr;  // while run_scenario runs
   CameraCycleCost cost;
@@ -54,6 +62,9 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
     }
     if (opt.on_cycle) opt.on_cycle(h.engine(), *h.library(), sim->time());
   });
+  host.add_cycle_hook([&](EngineHost&) {
+    if (mgr) mgr->boundary();  // the Manager's commands in, the state out
+  });
 
   platform::sim::RunOptions run = opt.run;
   run.cycle = nanos_to_seconds(host.engine().base_period());
@@ -72,6 +83,8 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
     const Snapshot& snap = host.snapshot();  // before the tree stops: what was active at the end
     r.tree_at_end = to_text(snap);
     r.component_stats = component_stats(snap);
+    told = nullptr;
+    mgr.reset();  // its server stops and its holds go while the robot still exists
     host.stop();  // on_stop hooks still have their robot, and the log sees the tree stop
     log.set_event_log(nullptr);
   };
@@ -82,8 +95,24 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
       host.attach(s.robot());
       camera = s.robot().selected_camera();
       host.start(*root, seconds_to_nanos(s.time()));
+      if (opt.manager && !opt.manager->listen.off) {
+        mgr = std::make_unique<manager::ManagerSession>(
+            manager::ManagedEngine{host.engine(), host.library(), &s.robot(), &s, "sim"}, *opt.manager);
+        std::string error, note;
+        if (mgr->start(error, note)) {
+          told = mgr.get();
+          if (opt.on_manager) opt.on_manager(*mgr, note);
+        } else {
+          std::fprintf(stderr, "%s\n", error.c_str());
+          r.diagnostics.push_back(error_at({"", 0, 0}, error));
+          mgr.reset();
+        }
+      }
     }
+    if (mgr)
+      while (!mgr->may_step()) mgr->idle();  // paused: neither the simulator nor the engine advances
     host.cycle(seconds_to_nanos(s.time()));
+    if (mgr) mgr->pace();
   });
   log.set_event_log(nullptr);
   r.diagnostics.insert(r.diagnostics.end(), log.diagnostics().begin(), log.diagnostics().end());

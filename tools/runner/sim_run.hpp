@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "platform/sim/referee.hpp"
 #include "platform/sim/run_scenario.hpp"
 #include "platform/sim/scenario.hpp"
+#include "tools/manager/manager_session.hpp"
 #include "tools/runner/run_statistics.hpp"
 
 namespace activa {
@@ -31,6 +33,10 @@ struct SimRunOptions {
   bool watch = false;                  // reload edited behaviour files while running (inotify thread)
   // Called after every cycle, at the cycle boundary (tests edit files and reload here).
   std::function<void(Engine&, BehaviorLibrary&, double t)> on_cycle;
+  // The Manager (docs/manager-api.md); none unless given. on_manager is told once it listens
+  // (its URL, and a note such as a port in use that was replaced).
+  std::optional<manager::ManagerOptions> manager;
+  std::function<void(const manager::ManagerSession&, const std::string& note)> on_manager;
 };
 
 struct GoalRecord {

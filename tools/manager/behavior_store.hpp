@@ -1,0 +1,74 @@
+// The behaviour folder as the Manager serves it: list, read, and write files checked first.
+// A write is checked as `activa check` would check the folder with the new text in it; only a
+// clean set is saved (each file to a temporary file, then renamed over the old one, inside the
+// folder) and then staged through the library's hot-reload path, which the control loop swaps
+// in at its next cycle boundary with the running states kept. The text each write replaced is
+// kept in the folder's .versions/ so that a revert is one call. Names are confined to the
+// folder: a plain "name.yaml", no path, no "..", no link leading out.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/files/diagnostic.hpp"
+#include "engine/language/catalogue.hpp"
+
+namespace activa::manager {
+
+struct BehaviorFileInfo {
+  std::string name;
+  std::uintmax_t bytes = 0;
+  int versions = 0;  // previous versions kept
+};
+
+struct FileUpload {
+  std::string name;
+  std::string text;
+};
+
+struct WriteResult {
+  enum class Status { Saved, Rejected, BadName, NoVersion };
+  Status status = Status::Rejected;
+  std::string message;        // BadName, NoVersion: why
+  Diagnostics diagnostics;    // file names relative to the folder
+  std::vector<std::string> saved;
+  bool staged = false;        // the reload was staged for the control loop
+};
+
+class BehaviorStore {
+ public:
+  // `reload` stages the folder's files for the loop (BehaviorLibrary::reload) and returns its
+  // diagnostics; `catalogue` holds the engine's C++ components.
+  BehaviorStore(std::string folder, Catalogue catalogue, std::function<Diagnostics()> reload);
+
+  const std::filesystem::path& folder() const { return folder_; }
+  // A name inside the folder, or nullopt and why not.
+  std::optional<std::filesystem::path> resolve(const std::string& name, std::string& why) const;
+
+  std::vector<BehaviorFileInfo> list() const;
+  std::optional<std::string> read(const std::string& name, std::string& why) const;
+  WriteResult write(const std::vector<FileUpload>& files);
+  // Puts back the text the last write of `name` replaced (then forgets it), checked like a write.
+  WriteResult revert(const std::string& name);
+  std::vector<std::string> versions(const std::string& name) const;  // oldest first
+
+  static constexpr int kVersionsKept = 20;
+
+ private:
+  WriteResult save(const std::vector<FileUpload>& files, bool keep_versions);
+  std::filesystem::path versions_dir() const { return folder_ / ".versions"; }
+  std::vector<std::filesystem::path> version_files(const std::string& name) const;
+
+  std::filesystem::path folder_;
+  Catalogue catalogue_;
+  std::function<Diagnostics()> reload_;
+  mutable std::mutex mutex_;  // one write at a time
+};
+
+const char* to_string(WriteResult::Status s);
+
+}  // namespace activa::manager

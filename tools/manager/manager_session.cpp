@@ -1,0 +1,165 @@
+#include "tools/manager/manager_session.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "engine/core/engine.hpp"
+#include "engine/language/behavior_library.hpp"
+#include "platform/sim/simulator.hpp"
+#include "tools/manager/behavior_store.hpp"
+#include "tools/manager/frame_tap.hpp"
+#include "tools/manager/json_view.hpp"
+#include "tools/manager/sim_panel.hpp"
+
+namespace activa::manager {
+
+namespace {
+nlohmann::json diagnostic_fields(const Diagnostic& d) {
+  return {{"file", d.where.file},
+          {"line", d.where.line},
+          {"col", d.where.col},
+          {"severity", d.is_error() ? "error" : "warning"},
+          {"message", d.message},
+          {"text", d.str()}};
+}
+
+// The folder a library reads as a whole: its first folder. Files given one by one have none.
+std::string folder_of(const BehaviorLibrary& lib) {
+  for (const auto& p : lib.paths()) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(p, ec)) return p;
+  }
+  return {};
+}
+}  // namespace
+
+ManagerSession::ManagerSession(const ManagedEngine& host, ManagerOptions options)
+    : host_(host), options_(std::move(options)) {}
+
+ManagerSession::~ManagerSession() {
+  if (server_) server_->stop();  // no thread reads the parts below once they go
+  if (observing_) host_.engine.provide<perception::PerceptionObserver>(nullptr);
+  if (events_ == &own_events_) host_.engine.provide<BehaviorEvents>(nullptr);
+  if (events_ && events_ != &own_events_) *events_ = previous_;
+  // The Manager leaves nothing behind: its holds (whose on_stop hooks still have their robot
+  // now), its overrides and its rates.
+  Engine& e = host_.engine;
+  while (!e.manager().held().empty()) e.manager_release(*e.manager().held().back().child);
+  for (const auto& c : e.components()) {
+    for (int i = 0; i < static_cast<int>(c->inputs().size()); ++i) e.release_input(*c, i);
+    if (c->manager_rate_hz() > 0) e.set_manager_rate(*c, 0);
+  }
+}
+
+// The host's BehaviorEvents, if it provides one, keeps telling the host first; the Manager hears
+// the transitions and diagnostics after it.
+void ManagerSession::listen_to_behaviors() {
+  events_ = host_.engine.services().find<BehaviorEvents>();
+  if (!events_) {
+    events_ = &own_events_;
+    host_.engine.provide(events_);
+  }
+  previous_ = *events_;
+  events_->on_transition = [this](const Component& c, const std::string& from, const std::string& to) {
+    if (previous_.on_transition) previous_.on_transition(c, from, to);
+    transition(c, from, to);
+  };
+  events_->on_diagnostic = [this](const Diagnostic& d) {
+    if (previous_.on_diagnostic)
+      previous_.on_diagnostic(d);
+    else if (events_ == &own_events_)
+      std::fprintf(stderr, "%s\n", d.str().c_str());  // as the machines do when nobody listens
+    diagnostic(d);
+  };
+}
+
+bool ManagerSession::start(std::string& error, std::string& note) {
+  if (!options_.token_file.empty()) {
+    auto t = read_token_file(options_.token_file, error);
+    if (!t) return false;
+    options_.token = *t;
+  }
+  if (host_.library) {
+    BehaviorLibrary* lib = host_.library;
+    generation_ = lib->generation();
+    if (const std::string folder = folder_of(*lib); !folder.empty())
+      store_ = std::make_unique<BehaviorStore>(folder, lib->native_catalogue(), [lib] { return lib->reload(); });
+  }
+  if (host_.robot) {
+    frames_ = std::make_unique<FrameTap>();
+    // Perception hands its frames and overlay to the tap, unless the host watches them itself.
+    if (!host_.engine.services().find<perception::PerceptionObserver>()) {
+      host_.engine.provide(&frames_->observer());
+      observing_ = true;
+    }
+  }
+  if (host_.simulator) sim_ = std::make_unique<SimPanel>(*host_.simulator, options_.speed);
+  listen_to_behaviors();
+  channel_.publish(host_.engine);  // readers never see "nothing yet" once the server answers
+
+  ServerParts parts;
+  parts.channel = &channel_;
+  parts.behaviors = store_.get();
+  parts.frames = frames_.get();
+  parts.sim = sim_.get();
+  parts.backend = host_.backend;
+  if (BehaviorLibrary* lib = host_.library) parts.behaviors_generation = [lib] { return lib->generation(); };
+  ServerOptions so = options_.server;
+  so.listen = options_.listen;
+  so.token = options_.token;
+  server_ = std::make_unique<ManagerServer>(std::move(parts), so);
+  if (!server_->start(error, note)) {
+    server_.reset();
+    return false;
+  }
+  return true;
+}
+
+std::string ManagerSession::url() const { return server_ ? server_->url() : std::string(); }
+std::string ManagerSession::url_with_token() const { return server_ ? server_->url_with_token() : std::string(); }
+const std::string& ManagerSession::token() const {
+  static const std::string none;
+  return server_ ? server_->token() : none;
+}
+int ManagerSession::port() const { return server_ ? server_->port() : 0; }
+
+void ManagerSession::boundary() {
+  channel_.apply(host_.engine);
+  if (host_.library && host_.library->generation() != generation_) {
+    generation_ = host_.library->generation();
+    event("reload", {{"generation", generation_}});
+  }
+  if (frames_ && host_.robot) frames_->capture(*host_.robot);
+  if (sim_) sim_->publish([this](const char* type, const nlohmann::json& fields) { event(type, fields); });
+  channel_.publish(host_.engine);
+}
+
+bool ManagerSession::may_step() { return !sim_ || sim_->may_step(); }
+
+void ManagerSession::idle() {
+  boundary();
+  std::this_thread::sleep_for(std::chrono::milliseconds(10));  // paused: nothing to do until a command comes
+}
+
+void ManagerSession::pace() {
+  if (sim_) sim_->pace();
+}
+
+void ManagerSession::transition(const Component& machine, const std::string& from, const std::string& to) {
+  event("transition", {{"component", machine.name()}, {"from", from}, {"to", to}});
+}
+
+void ManagerSession::diagnostic(const Diagnostic& d) { event("diagnostic", diagnostic_fields(d)); }
+
+void ManagerSession::event(const std::string& type, const nlohmann::json& fields) {
+  channel_.event(type, fields.dump(), nanos_to_seconds(host_.engine.clock().now()));
+}
+
+void ManagerSession::reload_report(const Diagnostics& d) {
+  for (const auto& x : d) channel_.post_event("diagnostic", diagnostic_fields(x).dump());
+  if (has_errors(d)) channel_.post_event("reload_rejected", nlohmann::json{{"errors", to_text(d)}}.dump());
+}
+
+}  // namespace activa::manager

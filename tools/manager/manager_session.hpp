@@ -1,0 +1,109 @@
+// The Manager attached to an engine host: the channel, the behaviour files, the camera view,
+// the simulator controls (sim backend) and the server, with the few calls the host's control
+// loop makes. Whatever runs the engine (the simulator run, a log replay, a robot) gets the
+// Manager the same way, on the loop's thread:
+//
+//   ManagerSession m({engine, &library, &robot, simulator_or_null, "sim"}, options);
+//   if (!m.start(error, note)) ...;    // then tell m.url_with_token()
+//   host.add_cycle_hook([&](EngineHost&) { m.boundary(); });  // commands in, state out
+//   loop: while (!m.may_step()) m.idle();                    // paused: nothing advances
+//         host.cycle(now); m.pace();                          // the chosen speed kept
+#pragma once
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/core/manager_channel.hpp"
+#include "engine/files/diagnostic.hpp"
+#include "engine/language/behavior_events.hpp"
+#include "tools/manager/access.hpp"
+#include "tools/manager/manager_server.hpp"
+
+namespace activa {
+class BehaviorLibrary;
+class Component;
+class Engine;
+}  // namespace activa
+namespace activa::platform {
+class Robot;
+}
+namespace activa::platform::sim {
+class Simulator;
+}
+
+namespace activa::manager {
+
+class BehaviorStore;
+class FrameTap;
+class SimPanel;
+
+struct ManagerOptions {
+  ListenAddress listen;       // 127.0.0.1:7070; off: no Manager
+  std::string token;          // empty: a random one (or read from token_file)
+  std::string token_file;
+  double speed = 0;           // simulator pace at the start, times real time; 0: as fast as it goes
+  ServerOptions server;       // limits and time-outs (listen and token are taken from above)
+};
+
+// The host's parts, on the control loop's thread. Everything but the engine is optional.
+struct ManagedEngine {
+  Engine& engine;
+  BehaviorLibrary* library = nullptr;
+  platform::Robot* robot = nullptr;
+  platform::sim::Simulator* simulator = nullptr;
+  std::string backend = "sim";
+};
+
+class ManagerSession {
+ public:
+  ManagerSession(const ManagedEngine& host, ManagerOptions options);
+  ~ManagerSession();
+
+  // Publishes a first state and starts serving. False with `error` if it cannot; `note` says
+  // what a person should know (a port in use was replaced, a non-loopback address).
+  bool start(std::string& error, std::string& note);
+  std::string url() const;
+  std::string url_with_token() const;
+  const std::string& token() const;
+  int port() const;
+
+  // ---- Control loop ----
+  // At a cycle boundary (the host's cycle hook): applies the Manager's commands, then publishes
+  // the state, the camera frames and the world truth, and tells reloads, goals and falls.
+  void boundary();
+  // False while the simulator is paused: the backend's loop advances neither the simulator nor
+  // the engine, and calls idle() instead.
+  bool may_step();
+  void idle();  // a boundary, then a short wait (wall clock)
+  void pace();  // keeps the simulator at the chosen speed
+  void event(const std::string& type, const nlohmann::json& fields);
+
+  // ---- Any thread ----
+  void reload_report(const Diagnostics& d);  // a reload the file watcher tried
+
+  ManagerChannel& channel() { return channel_; }
+  FrameTap* frames() { return frames_.get(); }
+  SimPanel* sim() { return sim_.get(); }
+  BehaviorStore* behaviors() { return store_.get(); }
+
+ private:
+  ManagedEngine host_;
+  ManagerOptions options_;
+  ManagerChannel channel_;
+  std::unique_ptr<BehaviorStore> store_;
+  std::unique_ptr<FrameTap> frames_;
+  std::unique_ptr<SimPanel> sim_;
+  std::unique_ptr<ManagerServer> server_;
+  void listen_to_behaviors();
+  void transition(const Component& machine, const std::string& from, const std::string& to);
+  void diagnostic(const Diagnostic& d);
+
+  std::uint64_t generation_ = 0;  // of the library, last told
+  bool observing_ = false;        // the tap is the engine's PerceptionObserver
+  BehaviorEvents own_events_;     // provided if the host has none
+  BehaviorEvents* events_ = nullptr;
+  BehaviorEvents previous_;       // the host's callbacks, called first and restored at the end
+};
+
+}  // namespace activa::manager
