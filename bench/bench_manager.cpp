@@ -40,7 +40,7 @@ struct Host {
   fs::path dir;
   std::unique_ptr<platform::sim::Simulator> sim;  // outlives the host
   tools::EngineHost host{EngineOptions{100.0}};
-  std::unique_ptr<manager::ManagerSession> session;
+  manager::ManagerSession* session = nullptr;  // the host's
 
   explicit Host(bool with_manager, const char* name) : dir(fs::temp_directory_path() / name) {
     fs::remove_all(dir);
@@ -54,17 +54,12 @@ struct Host {
       manager::ManagerOptions m;
       m.listen.port = 0;
       m.token = kToken;
-      session = std::make_unique<manager::ManagerSession>(
-          manager::ManagedEngine{host.engine(), host.library(), &sim->robot(), sim.get()}, m);
       std::string error, note;
-      if (!session->start(error, note)) session.reset();
-      host.add_cycle_hook([this](tools::EngineHost&) {
-        if (session) session->boundary();
-      });
+      session = host.serve_manager(m, sim.get(), "sim", error, note);
     }
   }
   ~Host() {
-    session.reset();
+    host.close_manager();
     host.stop();
     fs::remove_all(dir);
   }

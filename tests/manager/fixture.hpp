@@ -47,7 +47,7 @@ struct ManagedSim {
   tools::EngineHost host{EngineOptions{100.0}};
   Engine& engine = host.engine();
   BehaviorLibrary* library = nullptr;
-  std::unique_ptr<manager::ManagerSession> session;
+  manager::ManagerSession* session = nullptr;  // the host's
   std::vector<std::string> transitions;
   bool ok = false;
 
@@ -72,19 +72,10 @@ struct ManagedSim {
     m.listen.port = 0;  // any free port: tests never collide
     m.token = kToken;
     m.server = o.server;
-    session = std::make_unique<manager::ManagerSession>(
-        manager::ManagedEngine{engine, library, &sim->robot(), o.simulator ? sim.get() : nullptr, o.simulator ? "sim" : "replay"},
-        m);
-    host.add_cycle_hook([this](tools::EngineHost&) {
-      if (session) session->boundary();
-    });
     std::string error, note;
-    ok = session->start(error, note);
+    session = host.serve_manager(m, o.simulator ? sim.get() : nullptr, o.simulator ? "sim" : "replay", error, note);
+    ok = session != nullptr;
     EXPECT_TRUE(ok) << error;
-  }
-  ~ManagedSim() {
-    session.reset();  // the server stops before the engine and the simulator go
-    host.stop();
   }
 
   manager::Target target(const std::string& token = kToken) const { return {"127.0.0.1", session->port(), token}; }

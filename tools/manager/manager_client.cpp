@@ -83,6 +83,7 @@ Answer call(const Target& t, int timeout_ms, F&& f) {
   c.set_connection_timeout(0, timeout_ms * 1000);
   c.set_read_timeout(timeout_ms / 1000, (timeout_ms % 1000) * 1000);
   c.set_write_timeout(timeout_ms / 1000, (timeout_ms % 1000) * 1000);
+  c.set_tcp_nodelay(true);  // headers and body go in two writes: without it Nagle and a delayed ACK add 40 ms
   c.set_bearer_token_auth(t.token);
   Answer a;
   httplib::Result r = f(c);

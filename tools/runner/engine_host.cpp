@@ -4,6 +4,7 @@
 
 #include "engine/language/behavior_library.hpp"
 #include "platform/robot.hpp"
+#include "tools/manager/manager_session.hpp"
 
 namespace activa::tools {
 namespace {
@@ -18,7 +19,10 @@ Nanos thread_cpu_nanos() {
 
 EngineHost::EngineHost(EngineOptions options) : engine_(clock_, options) { engine_.add_registered(); }
 
-EngineHost::~EngineHost() { stop(); }
+EngineHost::~EngineHost() {
+  manager_.reset();  // its server stops and its holds go while the robot still exists
+  stop();
+}
 
 Diagnostics EngineHost::load_behaviors(std::vector<std::string> paths) {
   library_ = std::make_unique<BehaviorLibrary>(engine_, std::move(paths));
@@ -50,6 +54,27 @@ void EngineHost::cycle(Nanos now) {
   last_cpu_ = thread_cpu_nanos() - t0;
   for (const auto& hook : hooks_) hook(*this);
 }
+
+manager::ManagerSession* EngineHost::serve_manager(const manager::ManagerOptions& options,
+                                                   platform::sim::Simulator* simulator, const std::string& backend,
+                                                   std::string& error, std::string& note) {
+  auto* robot = engine_.services().find<platform::Robot>();
+  manager_ = std::make_unique<manager::ManagerSession>(
+      manager::ManagedEngine{engine_, library_.get(), robot, simulator, backend}, options);
+  if (!manager_->start(error, note)) {
+    manager_.reset();
+    return nullptr;
+  }
+  if (!hooked_) {  // one hook for the host's life: a later session takes the place of this one
+    hooked_ = true;
+    add_cycle_hook([](EngineHost& h) {
+      if (h.manager_) h.manager_->boundary();  // the Manager's commands in, the state out
+    });
+  }
+  return manager_.get();
+}
+
+void EngineHost::close_manager() { manager_.reset(); }
 
 const Snapshot& EngineHost::snapshot() {
   engine_.snapshot(snapshot_);

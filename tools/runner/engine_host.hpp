@@ -26,6 +26,13 @@ class BehaviorLibrary;
 namespace activa::platform {
 class Robot;
 }
+namespace activa::platform::sim {
+class Simulator;
+}
+namespace activa::manager {
+class ManagerSession;
+struct ManagerOptions;
+}  // namespace activa::manager
 
 namespace activa::tools {
 
@@ -66,6 +73,16 @@ class EngineHost {
   using CycleHook = std::function<void(EngineHost&)>;
   void add_cycle_hook(CycleHook hook) { hooks_.push_back(std::move(hook)); }
 
+  // The Manager (docs/manager-api.md) on this host, whatever the backend: after attach() and
+  // start(), it serves the engine, the behaviour files, the attached robot's cameras and, given
+  // one, the simulator's controls; its commands apply and its state is published at each cycle
+  // boundary (a cycle hook). Null, with `error`, if it cannot listen; `note` says what a person
+  // should know (a port in use was replaced, a non-loopback address). It stops before the host.
+  manager::ManagerSession* serve_manager(const manager::ManagerOptions& options, platform::sim::Simulator* simulator,
+                                         const std::string& backend, std::string& error, std::string& note);
+  manager::ManagerSession* manager() { return manager_.get(); }
+  void close_manager();  // its server stops and its holds go (before the robot does)
+
   // The engine as data (activation tree, ports, statistics), taken now into storage the host
   // reuses; valid until the next call. Call it on the loop's thread (a cycle hook).
   const Snapshot& snapshot();
@@ -78,6 +95,8 @@ class EngineHost {
   std::vector<CycleHook> hooks_;
   Snapshot snapshot_;
   Nanos last_cpu_ = 0;
+  std::unique_ptr<manager::ManagerSession> manager_;  // last: it goes first
+  bool hooked_ = false;
 };
 
 }  // namespace activa::tools

@@ -28,7 +28,6 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
   RunLog log;  // before the host: the engine reports to it until its very end
   std::atomic<manager::ManagerSession*> told{nullptr};  // the file watcher's thread tells the Manager too
   EngineHost host(EngineOptions{100.0});
-  std::unique_ptr<manager::ManagerSession> mgr;  // after the host, so it goes first; made with the simulator
   r.diagnostics = host.load_behaviors(opt.behaviors.empty() ? std::vector<std::string>{default_behaviors_dir()}
                                                             : opt.behaviors);
   if (has_errors(r.diagnostics)) return r;
@@ -62,9 +61,6 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
     }
     if (opt.on_cycle) opt.on_cycle(h.engine(), *h.library(), sim->time());
   });
-  host.add_cycle_hook([&](EngineHost&) {
-    if (mgr) mgr->boundary();  // the Manager's commands in, the state out
-  });
 
   platform::sim::RunOptions run = opt.run;
   run.cycle = nanos_to_seconds(host.engine().base_period());
@@ -84,7 +80,7 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
     r.tree_at_end = to_text(snap);
     r.component_stats = component_stats(snap);
     told = nullptr;
-    mgr.reset();  // its server stops and its holds go while the robot still exists
+    host.close_manager();  // its server stops and its holds go while the robot still exists
     host.stop();  // on_stop hooks still have their robot, and the log sees the tree stop
     log.set_event_log(nullptr);
   };
@@ -96,19 +92,17 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
       camera = s.robot().selected_camera();
       host.start(*root, seconds_to_nanos(s.time()));
       if (opt.manager && !opt.manager->listen.off) {
-        mgr = std::make_unique<manager::ManagerSession>(
-            manager::ManagedEngine{host.engine(), host.library(), &s.robot(), &s, "sim"}, *opt.manager);
         std::string error, note;
-        if (mgr->start(error, note)) {
-          told = mgr.get();
-          if (opt.on_manager) opt.on_manager(*mgr, note);
+        if (auto* m = host.serve_manager(*opt.manager, &s, "sim", error, note)) {
+          told = m;
+          if (opt.on_manager) opt.on_manager(*m, note);
         } else {
           std::fprintf(stderr, "%s\n", error.c_str());
-          r.diagnostics.push_back(error_at({"", 0, 0}, error));
-          mgr.reset();
+          r.diagnostics.push_back(error_at({"--manager", 0, 0}, error));
         }
       }
     }
+    auto* mgr = host.manager();
     if (mgr)
       while (!mgr->may_step()) mgr->idle();  // paused: neither the simulator nor the engine advances
     host.cycle(seconds_to_nanos(s.time()));
