@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs every test twice: a normal Release build (build/)
-# and an AddressSanitizer + UBSan build (build-asan/); then the Manager's tests, whose threads
-# hand commands and snapshots to the control loop, a third time under ThreadSanitizer
-# (build-tsan/, only the targets they need). Exits non-zero on any failure.
+# and an AddressSanitizer + UBSan build (build-asan/); then the tests of what crosses threads
+# (the Manager's server hands commands and snapshots to the control loop; the file watcher
+# stages reloads) a third time under ThreadSanitizer (build-tsan/, only the targets they need). Exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
@@ -15,5 +15,8 @@ cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs"
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACTIVA_TSAN=ON -DACTIVA_BUILD_BENCH=OFF
-cmake --build build-tsan -j"$jobs" --target activa_manager_tests
-TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/tests/activa_manager_tests
+cmake --build build-tsan -j"$jobs" --target activa_manager_tests activa_behavior_tests activa_runner_tests
+export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tools/tsan.supp
+build-tsan/tests/activa_manager_tests
+build-tsan/tests/activa_behavior_tests --gtest_filter='*Reload*'
+build-tsan/tests/activa_runner_tests --gtest_filter='Host.*'  # the file watcher's thread

@@ -4,7 +4,10 @@
 // is stopped by stop() or, at the latest, by the host's end.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <memory>
+#include <thread>
 
 #include "engine/language/behavior_library.hpp"
 #include "tests/support/fake_robot.hpp"
@@ -118,6 +121,43 @@ TEST_F(Host, ReloadedBehaviourFilesAreSwappedInAtTheStartOfTheNextCycle) {
   for (int i = 0; i < 3; ++i) host->cycle(i * 100 * kMs);
   EXPECT_EQ(generations, (std::vector<std::uint64_t>{1, 2, 2}));
   EXPECT_EQ(levels, (std::vector<double>{1, 2, 2}));
+}
+
+// The file watcher runs in a thread of its own (and under ThreadSanitizer in tools/test.sh): a
+// saved edit is checked there and swapped in by the loop at a cycle boundary, never mid-cycle.
+TEST_F(Host, TheFileWatchersThreadStagesASavedEditAndTheLoopSwapsItIn) {
+  TempDir dir;
+  dir.write("idle.yaml", kIdle);
+  ASSERT_FALSE(has_errors(host->load_behaviors({dir.path()})));
+  Component* idle = host->engine().find("Idle");
+  ASSERT_NE(idle, nullptr);
+  std::atomic<int> reports{0}, applied{0};
+  host->watch_behaviors([&](const Diagnostics& d, bool applied_later) {
+    EXPECT_FALSE(has_errors(d)) << to_text(d);
+    reports++;
+    if (applied_later) applied++;
+  });
+  host->start(*idle, 0);
+  Nanos now = 0;
+  host->cycle(now);
+  dir.write("idle.yaml", std::string(kIdle).replace(std::string(kIdle).find("default: 1"), 10, "default: 2"));
+  // The watcher waits for the save to settle (wall time), so the loop cycles until the swap,
+  // within a bound; each cycle sees either the old value or the new one.
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  std::vector<double> seen;
+  while (host->library()->generation() == 1 && std::chrono::steady_clock::now() < give_up) {
+    host->cycle(now += 10 * kMs);
+    const double level = idle->input(idle->input_index("level"));
+    if (seen.empty() || seen.back() != level) seen.push_back(level);
+    std::this_thread::yield();
+  }
+  host->cycle(now += 10 * kMs);
+  EXPECT_EQ(host->library()->generation(), 2u);
+  EXPECT_EQ(idle->input(idle->input_index("level")), 2);
+  EXPECT_EQ(reports.load(), 1);
+  EXPECT_EQ(applied.load(), 1);
+  EXPECT_EQ(seen.front(), 1);
+  host.reset();  // the watcher stops before its folder goes
 }
 
 }  // namespace
