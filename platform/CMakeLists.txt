@@ -1,9 +1,11 @@
-# activa_platform: the Robot interface, kinematics, configs, movement files, and one folder per
-# backend: sim/ (the embedded simulator) and replay/ (logged frames).
+# activa_platform: the Robot interface, kinematics, configs, movement files, one folder per
+# backend: sim/ (the embedded simulator) and replay/ (logged frames), and gamecontroller/ (the
+# SPL GameController's messages and both ends of its UDP link).
 file(GLOB platform_srcs CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/replay/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/replay/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gamecontroller/*.cpp)
 add_library(activa_platform STATIC ${platform_srcs})
 target_include_directories(activa_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 

@@ -1,6 +1,7 @@
 #include "engine/files/yaml_reader.hpp"
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace activa::platform {
@@ -88,6 +89,17 @@ std::string YamlReader::string(const YAML::Node& parent, const char* key) {
 
 std::string YamlReader::string(const YAML::Node& parent, const char* key, const std::string& fallback) {
   return parent[key] ? string(parent, key) : fallback;
+}
+
+void YamlReader::keys(const YAML::Node& map, std::initializer_list<const char*> allowed) {
+  if (!map.IsMap()) return;
+  const std::set<std::string> ok(allowed.begin(), allowed.end());
+  for (const auto& kv : map) {
+    if (ok.count(kv.first.Scalar())) continue;
+    std::string list;
+    for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+    error(kv.first, "unknown key '" + kv.first.Scalar() + "' (expected one of: " + list + ")");
+  }
 }
 
 std::vector<double> YamlReader::numbers(const YAML::Node& parent, const char* key, std::size_t n) {

@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,8 @@ class YamlReader {
   bool boolean(const YAML::Node& parent, const char* key, bool fallback);
   std::string string(const YAML::Node& parent, const char* key);
   std::string string(const YAML::Node& parent, const char* key, const std::string& fallback);
+  // Reports every key of `map` not in `allowed` (typos), at the key.
+  void keys(const YAML::Node& map, std::initializer_list<const char*> allowed);
   // A list of exactly n numbers, e.g. [x, y, z].
   std::vector<double> numbers(const YAML::Node& parent, const char* key, std::size_t n);
 

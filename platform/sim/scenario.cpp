@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
 
 #include "platform/config.hpp"
@@ -13,18 +12,6 @@
 
 namespace activa::platform {
 namespace {
-
-void check_keys(YamlReader& r, const YAML::Node& map, std::initializer_list<const char*> allowed) {
-  if (!map.IsMap()) return;
-  const std::set<std::string> ok(allowed.begin(), allowed.end());
-  for (const auto& kv : map) {
-    if (!ok.count(kv.first.Scalar())) {
-      std::string list;
-      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-      r.error(kv.first, "unknown key '" + kv.first.Scalar() + "' (expected one of: " + list + ")");
-    }
-  }
-}
 
 std::string resolve(const std::string& file, const std::string& rel) {
   namespace fs = std::filesystem;
@@ -47,7 +34,7 @@ Loaded<Scenario> parse_scenario(const std::string& text, const std::string& file
     out.errors = r.errors();
     return out;
   }
-  check_keys(r, root, {"seed", "duration", "robot", "ball", "events", "robot_config", "field_config", "sim_config"});
+  r.keys(root, {"seed", "duration", "robot", "ball", "events", "robot_config", "field_config", "sim_config", "game"});
   if (root["seed"]) {
     try {
       s.seed = root["seed"].as<std::uint64_t>();
@@ -59,7 +46,7 @@ Loaded<Scenario> parse_scenario(const std::string& text, const std::string& file
   if (s.duration <= 0) r.error(root["duration"], "duration must be positive");
   if (root["robot"]) {
     const YAML::Node rb = r.map(root, "robot");
-    check_keys(r, rb, {"x", "y", "theta", "head_yaw", "head_pitch"});
+    r.keys(rb, {"x", "y", "theta", "head_yaw", "head_pitch"});
     s.robot_pose = Eigen::Vector3d(r.number(rb, "x", s.robot_pose.x()), r.number(rb, "y", s.robot_pose.y()),
                                    r.number(rb, "theta", s.robot_pose.z()));
     s.head_yaw = r.number(rb, "head_yaw", 0.0);
@@ -67,7 +54,7 @@ Loaded<Scenario> parse_scenario(const std::string& text, const std::string& file
   }
   if (root["ball"]) {
     const YAML::Node b = r.map(root, "ball");
-    check_keys(r, b, {"x", "y", "vx", "vy"});
+    r.keys(b, {"x", "y", "vx", "vy"});
     s.ball = Eigen::Vector2d(r.number(b, "x", 0.0), r.number(b, "y", 0.0));
     s.ball_velocity = Eigen::Vector2d(r.number(b, "vx", 0.0), r.number(b, "vy", 0.0));
   }
@@ -79,7 +66,7 @@ Loaded<Scenario> parse_scenario(const std::string& text, const std::string& file
         r.error(e, "an event must be a map like {t: 1.0, push: {direction: front}}");
         continue;
       }
-      check_keys(r, e, {"t", "push", "move_ball", "add_robot"});
+      r.keys(e, {"t", "push", "move_ball", "add_robot"});
       ScenarioEvent x;
       x.line = e.Mark().line + 1;
       x.t = r.number(e, "t");
@@ -91,20 +78,20 @@ Loaded<Scenario> parse_scenario(const std::string& text, const std::string& file
       }
       if (e["push"]) {
         const YAML::Node p = r.map(e, "push");
-        check_keys(r, p, {"direction"});
+        r.keys(p, {"direction"});
         x.kind = ScenarioEvent::Kind::Push;
         const std::string d = r.string(p, "direction");
         if (d != "front" && d != "back") r.error(p["direction"] ? p["direction"] : p, "direction must be front or back, found '" + d + "'");
         x.fall_front = d == "front";
       } else if (e["move_ball"]) {
         const YAML::Node m = r.map(e, "move_ball");
-        check_keys(r, m, {"x", "y", "vx", "vy"});
+        r.keys(m, {"x", "y", "vx", "vy"});
         x.kind = ScenarioEvent::Kind::MoveBall;
         x.pose = Eigen::Vector3d(r.number(m, "x"), r.number(m, "y"), 0.0);
         x.velocity = Eigen::Vector2d(r.number(m, "vx", 0.0), r.number(m, "vy", 0.0));
       } else {
         const YAML::Node a = r.map(e, "add_robot");
-        check_keys(r, a, {"x", "y", "theta", "team"});
+        r.keys(a, {"x", "y", "theta", "team"});
         x.kind = ScenarioEvent::Kind::AddRobot;
         x.pose = Eigen::Vector3d(r.number(a, "x"), r.number(a, "y"), r.number(a, "theta", 0.0));
         const std::string team = r.string(a, "team", "blue");
@@ -115,6 +102,7 @@ Loaded<Scenario> parse_scenario(const std::string& text, const std::string& file
     }
   }
   std::stable_sort(s.events.begin(), s.events.end(), [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.t < b.t; });
+  if (root["game"]) s.game = read_game_script(r, root["game"]);
   s.robot_config = root["robot_config"] ? resolve(file, r.string(root, "robot_config")) : default_robot_config_path();
   s.field_config = root["field_config"] ? resolve(file, r.string(root, "field_config")) : default_field_config_path();
   s.sim_config = root["sim_config"] ? resolve(file, r.string(root, "sim_config")) : default_sim_params_path();

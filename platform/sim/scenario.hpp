@@ -12,16 +12,19 @@
 //   robot_config: ../config/nao_v32.yaml   # optional, relative to this file
 //   field_config: ../config/field_spl2009.yaml
 //   sim_config: ../config/sim_default.yaml
+//   game: {ready_s: 45, events: [{t: 30, penalise: {penalty: pushing}}]}  # see game_script.hpp
 //
 // Errors come back as "file:line:col: error: ..." and include unknown keys (typos).
 #pragma once
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/files/result.hpp"
+#include "platform/sim/game_script.hpp"
 #include "platform/sim/world.hpp"
 
 namespace activa::platform {
@@ -48,6 +51,7 @@ struct Scenario {
   Eigen::Vector2d ball_velocity = Eigen::Vector2d::Zero();
   std::vector<ScenarioEvent> events;  // sorted by time (stable: same-time events keep file order)
   std::string robot_config, field_config, sim_config;  // absolute or resolved paths
+  std::optional<GameScript> game;  // a game against the simulated GameController
 };
 
 Loaded<Scenario> parse_scenario(const std::string& text, const std::string& file);
