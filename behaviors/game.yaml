@@ -57,6 +57,14 @@ states:
       Head: {mode: position, pan_deg: 0, tilt_deg: 0}
     transitions:
       - {to: Playing, when: "wants('playing')"}
+  Finished:
+    activate:
+      GameState: {}
+      Inertial: {}
+      Body: {v: 0, w: 0}
+      Head: {mode: position, pan_deg: 0, tilt_deg: 0}
+    transitions:
+      - {to: Playing, when: "wants('playing')"}
   Ready:
     # To the kick-off position: the pose comes from the goals the head scans for.
     activate:

@@ -15,6 +15,7 @@ struct ScoreArgs {
   std::uint64_t first_seed = 1;
   double limit = 120;
   std::vector<std::string> behaviors;
+  std::string root = "Game";
 };
 
 int run(const ScoreArgs& a) {
@@ -25,6 +26,7 @@ int run(const ScoreArgs& a) {
     const std::uint64_t seed = a.first_seed + static_cast<std::uint64_t>(i);
     SimRunOptions o;
     o.behaviors = a.behaviors;
+    o.root = a.root;
     o.stop_at_first_goal = true;
     const SimRunResult r = run_sim(platform::random_start(seed, a.limit), o);
     if (!r.ran) {
@@ -57,6 +59,8 @@ const CommandRegistrar reg([](CLI::App& app) {
   sub->add_option("--first-seed", a->first_seed, "seed of the first start")->capture_default_str();
   sub->add_option("--limit", a->limit, "simulated seconds per start")->capture_default_str();
   sub->add_option("--behaviors", a->behaviors, "behaviour folders or files (default: behaviors/)");
+  sub->add_option("--root", a->root, "component the root activates (Game: under the rules; without a GameController it plays)")
+      ->capture_default_str();
   sub->callback([a] { exit_code() = run(*a); });
 });
 

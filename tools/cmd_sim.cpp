@@ -3,7 +3,9 @@
 #include <iostream>
 #include <random>
 
+#include "platform/gamecontroller/player_config.hpp"
 #include "tools/command.hpp"
+#include "tools/runner/game_session.hpp"
 #include "tools/runner/sim_run.hpp"
 #include "tools/runner/summary.hpp"
 
@@ -16,7 +18,11 @@ struct SimArgs {
   double duration = 120;
   std::string out = "out";
   std::vector<std::string> behaviors;
-  std::string root = "Player";
+  std::string root = "Game";
+  bool game = false;              // the simulated GameController runs a half
+  std::string gamecontroller;     // "sim" (as --game) or "listen" (a real one on the network)
+  std::string player_config;
+  double half = 600;
   bool realtime = false;
   bool no_watch = false;
   bool until_goal = false;
@@ -38,8 +44,41 @@ int run(const SimArgs& a) {
     sc = platform::random_start(seed, a.duration);
     std::cout << "random start, seed " << seed << " (rerun with --seed " << seed << ")\n";
   }
+  // The game: the scenario's own (a `game:` section), or the league's defaults with --game.
+  const bool listen = a.gamecontroller == "listen";
+  const bool simulated = !listen && (a.game || a.gamecontroller == "sim" || sc.game);
+  std::unique_ptr<GameSession> session;
+  if (simulated || listen) {
+    auto player = gamecontroller::load_player_config(a.player_config.empty() ? gamecontroller::default_player_config_path()
+                                                                             : a.player_config);
+    if (!player) {
+      std::cerr << player.message();
+      return 1;
+    }
+    platform::GameScript script = sc.game.value_or(platform::GameScript{});
+    if (!sc.game) script.half_s = a.half;
+    auto opened = GameSession::open(listen ? GameMode::Listen : GameMode::Sim, *player.value, script);
+    if (!opened) {
+      std::cerr << opened.message();
+      return 1;
+    }
+    session = std::move(*opened.value);
+    if (simulated && a.scenario.empty())  // a random start plays the whole half
+      sc.duration = script.initial_s + script.half_s + 8 * (script.ready_s + script.set_s);
+    std::cout << "player " << int(player.value->player_number) << " of team " << int(player.value->team_number)
+              << (listen ? ", following the GameController on " + session->link().config().listen.str()
+                         : std::string(", the simulated GameController runs the game"))
+              << "\n";
+  }
   std::filesystem::create_directories(a.out);
   SimRunOptions o;
+  o.game = session.get();
+  if (simulated)  // the run ends shortly after the half
+    o.run.stop = [&session](const platform::sim::Simulator& s) {
+      const double end = session->game()->finished_at();
+      return end >= 0 && s.time() > end + 2;
+    };
+  if (listen) o.run.realtime = true;  // a real GameController keeps the wall clock
   o.behaviors = a.behaviors;
   o.root = a.root;
   o.watch = !a.no_watch;
@@ -52,7 +91,7 @@ int run(const SimArgs& a) {
     o.run.frames_dir = a.out + "/camera";
     o.run.frames_every = a.frames_every;
   }
-  o.run.realtime = a.realtime;
+  o.run.realtime = o.run.realtime || a.realtime;
   o.run.progress = &std::cout;
   std::cout << "robot at (" << sc.robot_pose.x() << ", " << sc.robot_pose.y() << ", " << sc.robot_pose.z()
             << " rad), ball at (" << sc.ball.x() << ", " << sc.ball.y() << "), " << sc.duration << " s\n";
@@ -62,13 +101,14 @@ int run(const SimArgs& a) {
     return 1;
   }
   std::cout << format_summary(r);
+  if (session) std::cout << session->summary();
   std::cout << "event log: " << o.run.log_path << "\ntop-down replay: " << o.run.summary_png << " and "
             << o.run.replay_dir << "/replay_*.png\n";
   return 0;
 }
 
 const CommandRegistrar reg([](CLI::App& app) {
-  auto* sub = app.add_subcommand("sim", "Play the forward player closed loop in the embedded simulator");
+  auto* sub = app.add_subcommand("sim", "Play the forward player closed loop in the embedded simulator (under the Game rules; --root Player without them)");
   auto a = std::make_shared<SimArgs>();
   sub->add_option("--scenario", a->scenario, "scenario YAML (default: a random start)");
   sub->add_option("--seed", a->seed, "seed of the random start (or override the scenario's)");
@@ -77,6 +117,12 @@ const CommandRegistrar reg([](CLI::App& app) {
   sub->add_option("--behaviors", a->behaviors, "behaviour folders or files (default: behaviors/)");
   sub->add_option("--root", a->root, "component the root activates")->capture_default_str();
   sub->add_option("--frames-every", a->frames_every, "save a camera frame PNG every N simulated seconds");
+  sub->add_flag("--game", a->game, "play a half against the simulated GameController (initial, ready, set, playing)");
+  sub->add_option("--gamecontroller", a->gamecontroller,
+                  "sim: as --game; listen: follow a real GameController on the network (UDP 3838, paced in real time)")
+      ->check(CLI::IsMember({"sim", "listen"}));
+  sub->add_option("--player-config", a->player_config, "player and team number, GameController address and ports (default: platform/config/player.yaml)");
+  sub->add_option("--half", a->half, "seconds of the half with --game (the scenario's game: section wins)")->capture_default_str();
   sub->add_flag("--realtime", a->realtime, "pace at wall-clock speed");
   sub->add_flag("--no-watch", a->no_watch, "do not hot-reload edited behaviour files");
   sub->add_flag("--until-goal", a->until_goal, "stop at the first goal");

@@ -75,9 +75,13 @@ void SimGame::step(Simulator& sim, EventLog* log) {
   if (controller_.penalised(player_) && !removed_) remove(sim);
 
   controller_.step(t);
+  // The referee's hands follow the game: the ball is put back in only while playing (in READY
+  // a ball in the net stays there), and the kick-off is ours to place, in SET.
+  sim.referee().set_rules({false, controller_.state() == gc::State::Playing});
   for (const auto& change : controller_.take_state_changes()) {
     note(change.t, std::string("state ") + gc::state_name(static_cast<std::uint8_t>(change.to)), log);
     if (change.to == gc::State::Set) sim.world().place_ball({0, 0}, {0, 0});  // the kick-off
+    if (change.to == gc::State::Finished) finished_at_ = change.t;
   }
   for (const std::uint8_t p : controller_.take_unpenalised())
     if (p == player_) {

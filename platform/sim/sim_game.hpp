@@ -2,8 +2,9 @@
 // referees do around it. It plays the scenario's game script (scripted penalties, goals and
 // button presses), tells the GameController about goals the world saw, penalises our robot for
 // leaving the field, takes a penalised robot off the field and puts it back at the side line
-// when the penalty ends, and places the ball on the centre spot for each kick-off (in SET).
-// Runs before the robot's cycle, on simulated time.
+// when the penalty ends, and places the ball on the centre spot for each kick-off (in SET); the
+// simulator's referee throws the ball in only while playing. Runs before the robot's cycle, on
+// simulated time.
 #pragma once
 
 #include <cstdint>
@@ -42,6 +43,7 @@ class SimGame {
   const gamecontroller::GameController& controller() const { return controller_; }
   const std::vector<GameRecord>& records() const { return records_; }
   bool removed() const { return removed_; }  // our robot is off the field, penalised
+  double finished_at() const { return finished_at_; }  // when the half ended; -1 before
 
   // How far beyond a line the robot's centre may go before it has left the field (m).
   static constexpr double kLeaveMargin = 0.3;
@@ -57,6 +59,7 @@ class SimGame {
   std::size_t next_event_ = 0;
   std::size_t goals_seen_ = 0;
   bool removed_ = false;
+  double finished_at_ = -1;
   std::vector<GameRecord> records_;
 };
 

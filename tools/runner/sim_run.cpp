@@ -5,6 +5,7 @@
 #include "engine/core/engine.hpp"
 #include "platform/sim/simulator.hpp"
 #include "tools/runner/engine_host.hpp"
+#include "tools/runner/game_session.hpp"
 #include "tools/runner/run_log.hpp"
 
 namespace activa::tools {
@@ -80,9 +81,11 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
     log.set_event_log(l);
     if (!host.started()) {
       host.attach(s.robot());
+      if (opt.game) opt.game->attach(host.engine());
       camera = s.robot().selected_camera();
       host.start(*root, seconds_to_nanos(s.time()));
     }
+    if (opt.game) opt.game->before_cycle(s, l);  // what the GameController says reaches this cycle
     host.cycle(seconds_to_nanos(s.time()));
   });
   log.set_event_log(nullptr);

@@ -1,4 +1,4 @@
-// A sim run: a behaviour tree (the forward Player by default) played closed loop in the embedded
+// A sim run: a behaviour tree (the Game by default: the Player under the league's rules) played closed loop in the embedded
 // simulator through an engine host. The engine steps on simulated time, Perception sees only
 // rendered camera frames, the event log gets transitions, activations and the simulator's
 // events, the referee puts the ball back in play, and the behaviour folder is hot-reloaded
@@ -22,13 +22,18 @@ class BehaviorLibrary;
 
 namespace activa::tools {
 
+class GameSession;
+
 struct SimRunOptions {
   std::vector<std::string> behaviors;  // folders or files; default: the repository's behaviors/
-  std::string root = "Player";
+  std::string root = "Game";           // the Player under the rules; without a GameController it plays
   platform::sim::RunOptions run;       // log, pictures, pacing (its referee is set from below)
   bool stop_at_first_goal = false;     // also leaves the ball in the net (no kick-off)
   platform::sim::RefereeRules referee{true, true};
   bool watch = false;                  // reload edited behaviour files while running (inotify thread)
+  // A game: the robot's GameController link and perhaps the simulated GameController, which then
+  // decides what the referee does to the ball (kick-offs in SET, throw-ins while playing). Not owned.
+  GameSession* game = nullptr;
   // Called after every cycle, at the cycle boundary (tests edit files and reload here).
   std::function<void(Engine&, BehaviorLibrary&, double t)> on_cycle;
 };
