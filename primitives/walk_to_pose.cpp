@@ -5,9 +5,9 @@
 // sets Perception's stimulus to goals and moves the head so that a goal comes into view;
 // Perception is held as a provider so it stays active and is read after this cycle's frame.
 //
-// Far from the target it turns towards it and walks forwards; near, it walks sideways and
-// forwards at once while turning to the final heading, which the walk allows (Body, by the
-// paper's design, never combines them). Until the first fix it stands (the head scans) and after
+// Far from the target it turns towards it (or its back to it, whichever is the shorter turn) and
+// walks; near, it walks sideways and forwards at once while turning to the final heading, which
+// the walk allows (Body, by the paper's design, never combines them). Until the first fix it stands (the head scans) and after
 // `search_s` without one it turns on the spot, so that a goal comes into view.
 #include <algorithm>
 #include <cmath>
@@ -111,9 +111,12 @@ struct WalkToPose : Component {
     if (arrived && (d > 2 * tolerance || std::abs(final_error) > 0.5)) arrived.set(false);
     if (!arrived && d < tolerance && std::abs(final_error) < 0.17) arrived.set(true);
     if (arrived) return {};
-    if (d > 0.5) {  // far: face the target and walk
+    if (d > 0.5) {  // far: face the target, or turn the back to it when that is the shorter turn, and walk
       const double bearing = std::atan2(to.y(), to.x());
-      return {std::abs(bearing) < 0.5 ? std::cos(bearing) : 0.0, 0.0, std::clamp(1.5 * bearing, -1.0, 1.0)};
+      const bool back = std::abs(bearing) > std::numbers::pi / 2;
+      const double turn = back ? wrap(bearing - std::numbers::pi) : bearing;
+      const double speed = std::abs(turn) < 0.5 ? std::cos(turn) : 0.0;
+      return {back ? -speed : speed, 0.0, std::clamp(1.5 * turn, -1.0, 1.0)};
     }
     // Near: straight there, turning to the final heading on the way.
     return {std::clamp(to.x() / 0.3, -1.0, 1.0), std::clamp(to.y() / 0.15, -1.0, 1.0), std::clamp(1.5 * final_error, -1.0, 1.0)};
