@@ -22,7 +22,7 @@ namespace gc = gamecontroller;
 enum class Kicking { None, Ours, Theirs };
 
 struct GameState : Component {
-  GameState() : Component("GameState", 100.0) {}
+  GameState() : Component(100.0) {}
 
   EnumOut<gc::State> state = enum_out<gc::State>("state", {"initial", "ready", "set", "playing", "finished", "standby"});
   EnumOut<gc::SetPlay> set_play = enum_out<gc::SetPlay>(

@@ -20,7 +20,7 @@
 namespace activa::primitives {
 
 struct WalkToPose : Component {
-  WalkToPose() : Component("WalkToPose", 10.0) {}
+  WalkToPose() : Component(10.0) {}
 
   NumberIn x = number_in("x", 0, -10, 10, "target, m, field frame (+x towards the goal we attack)");
   NumberIn y = number_in("y", 0, -10, 10, "target, m, field frame (left +)");
