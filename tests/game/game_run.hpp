@@ -63,7 +63,7 @@ inline GameRun run_game(const platform::Scenario& scenario,
   EXPECT_TRUE(session.ok()) << session.message();
   if (!session.ok()) return g;
   tools::GameSession& s = **session.value;
-  tools::PlayerRunOptions o;
+  tools::SimRunOptions o;
   o.root = "Game";
   o.game = &s;
   o.on_cycle = [&](Engine& engine, BehaviorLibrary&, double t) {
