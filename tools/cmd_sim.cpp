@@ -63,8 +63,12 @@ int run(const SimArgs& a) {
       return 1;
     }
     session = std::move(*opened.value);
-    if (simulated && a.scenario.empty())  // a random start plays the whole half
-      sc.duration = script.initial_s + script.half_s + 8 * (script.ready_s + script.set_s);
+    // A random start plays the whole half; the run stops 2 s after FINISHED. Every goal adds a
+    // READY and a SET to the half's playing time, and this robot scores about every 30 s of
+    // playing, so the bound allows a goal every 10 s (8 goals, the old bound, ended a 600 s half
+    // in READY).
+    if (simulated && a.scenario.empty())
+      sc.duration = script.initial_s + script.half_s + (script.half_s / 10 + 1) * (script.ready_s + script.set_s + 1);
     std::cout << "player " << int(player.value->player_number) << " of team " << int(player.value->team_number)
               << (listen ? ", following the GameController on " + session->link().config().listen.str()
                          : std::string(", the simulated GameController runs the game"))
