@@ -173,3 +173,41 @@ TEST(GameRules, AfterTheirKickoffTheRobotWaitsForTheBallOrTenSeconds) {
 
 }  // namespace
 }  // namespace activa::test
+
+namespace activa::test {
+namespace {
+
+// The simulator's referee: a robot well beyond a line while the game is on is penalised for
+// leaving the field, taken off beside the side line for the penalty's time, then put back on
+// the side line of its own half, where it is in play (not penalised again) and walks in.
+TEST(GameRules, ARobotThatLeftTheFieldIsPenalisedAndComesBackAtTheSideLine) {
+  platform::Scenario sc = platform::random_start(2, 25);
+  sc.robot_pose = Eigen::Vector3d(0.5, 2.0 + platform::sim::SimGame::kLeaveMargin + 0.15, M_PI / 2);  // facing out
+  platform::GameScript game;
+  game.penalty_s = 10;
+  game.events.push_back({});
+  game.events.back().kind = platform::GameEvent::Kind::State;
+  game.events.back().state = gamecontroller::State::Playing;
+  sc.game = game;
+  const GameRun g = run_game(sc);
+  ASSERT_FALSE(g.samples.empty());
+  const double penalised_at = g.record("penalised leaving_the_field");
+  const double back_at = g.record("unpenalised");
+  ASSERT_GE(penalised_at, 0) << g.records_text();
+  EXPECT_LE(penalised_at, 0.011) << "penalised in the first cycle it is out: " << g.records_text();
+  ASSERT_NEAR(back_at, penalised_at + 10, 0.05) << g.records_text();
+  EXPECT_LT(g.record("penalised leaving_the_field", back_at), 0) << "back on the side line it is in play: "
+                                                                 << g.records_text();
+  const GameSample& off = g.at(penalised_at + 0.011);
+  EXPECT_EQ(off.game, "Penalised");
+  EXPECT_TRUE(off.penalised);
+  EXPECT_NEAR(off.pose.y(), 2.0 + 0.5, 1e-6) << "beside the side line it left by";
+  const GameSample& back = g.at(back_at);
+  EXPECT_NEAR(back.pose.x(), -1.5, 1e-6) << "in its own half";
+  EXPECT_NEAR(std::abs(back.pose.y()), 2.0, 1e-6);
+  EXPECT_EQ(g.at(back_at + 0.011).game, "Reenter");
+  EXPECT_LT(std::abs(g.at(back_at + 5.5).pose.y()), 2.0 - 0.25) << "walked into the field";
+}
+
+}  // namespace
+}  // namespace activa::test
