@@ -7,8 +7,9 @@
 //
 // Far from the target it turns towards it (or its back to it, whichever is the shorter turn) and
 // walks; near, it walks sideways and forwards at once while turning to the final heading, which
-// the walk allows (Body, by the paper's design, never combines them). Until the first fix it stands (the head scans) and after
-// `search_s` without one it turns on the spot, so that a goal comes into view.
+// the walk allows (Body, by the paper's design, never combines them). Until the first fix it
+// stands (the head scans), and after `search_s` without one it turns on the spot, so that a goal
+// comes into view.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
