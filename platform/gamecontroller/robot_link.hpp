@@ -62,6 +62,10 @@ class RobotLink {
   // Network side. Reads every waiting datagram and sends the return message when one is due.
   // `now` is in seconds on any clock that only moves forward; call from one thread only.
   void poll(double now);
+  // Network side: blocks until a datagram is waiting or `timeout_s` passed; true if one is.
+  // A simulated run calls it after its GameController sent, so that the packet is read in this
+  // cycle even when the kernel hands loopback delivery to a busy softirq thread.
+  bool wait(double timeout_s) const { return socket_.wait(timeout_s); }
   // The network side on a thread of its own, on the monotonic clock, until stop().
   void start();
   void stop();

@@ -78,7 +78,9 @@ struct Rig {
   }
   double t() const { return nanos_to_seconds(clock.now()); }
   void cycle() {
+    const std::uint64_t sent = controller.packets_sent();
     controller.step(t());
+    if (link && controller.packets_sent() != sent) link->wait(1.0);  // as GameSession does: read in this cycle
     if (link) link->poll(t());
     engine.cycle();
     clock.advance(engine.base_period());

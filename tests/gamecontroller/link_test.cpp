@@ -1,7 +1,8 @@
 // Both ends of the GameController link over loopback UDP: the simulated GameController and the
 // robot's link, on ports the system picks (never a fixed port, so runs never collide), driven by
 // simulated time: every socket is polled without blocking on the loop's 10 ms schedule, and
-// nothing sleeps. Loopback delivers a datagram before sendto returns, so each run is the same.
+// nothing sleeps. Loopback delivers a datagram before sendto returns (or, on a busy machine, a
+// moment later: the robot's side then waits for the packet sent), so each run is the same.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -46,7 +47,9 @@ struct Pair {
   }
   // One 10 ms cycle: GameController, then the robot's network side, as the simulator runs them.
   void cycle(const gc::RobotReport& r = {}) {
+    const std::uint64_t sent = controller.packets_sent();
     controller.step(t);
+    if (controller.packets_sent() != sent) link->wait(1.0);  // as GameSession does: read in this cycle
     link->poll(t);
     link->report(r);
     t += 0.01;

@@ -45,7 +45,11 @@ void GameSession::attach(Engine& engine) { engine.provide<gc::RobotLink>(link_.g
 
 void GameSession::before_cycle(platform::sim::Simulator& sim, platform::EventLog* log) {
   if (!game_) return;  // listening: the link's own thread
+  const std::uint64_t sent = game_->controller().packets_sent();
   game_->step(sim, log);
+  // Loopback usually delivers before sendto returns; waiting for the packet (never in vain: it
+  // was sent) keeps a loaded machine's run the same as any other.
+  if (game_->controller().packets_sent() != sent) link_->wait(1.0);
   link_->poll(sim.time());
 }
 
