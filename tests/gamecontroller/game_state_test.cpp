@@ -71,6 +71,8 @@ struct Rig {
       ASSERT_EQ(link->open(), "");
       controller.send_to(link->local());
       engine.provide<gc::RobotLink>(link.get());
+    } else {
+      controller.silence(true);  // nobody listens: never send to the default port 3838
     }
     engine.activate(*inertial);
     engine.activate(*perception);
