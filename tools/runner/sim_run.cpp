@@ -7,6 +7,7 @@
 #include "engine/core/engine.hpp"
 #include "platform/sim/simulator.hpp"
 #include "tools/runner/engine_host.hpp"
+#include "tools/runner/game_session.hpp"
 #include "tools/runner/run_log.hpp"
 
 namespace activa::tools {
@@ -89,6 +90,7 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
     log.set_event_log(l);
     if (!host.started()) {
       host.attach(s.robot());
+      if (opt.game) opt.game->attach(host.engine());
       camera = s.robot().selected_camera();
       host.start(*root, seconds_to_nanos(s.time()));
       if (opt.manager && !opt.manager->listen.off) {
@@ -105,6 +107,7 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
     auto* mgr = host.manager();
     if (mgr)
       while (!mgr->may_step()) mgr->idle();  // paused: neither the simulator nor the engine advances
+    if (opt.game) opt.game->before_cycle(s, l);  // what the GameController says reaches this cycle
     host.cycle(seconds_to_nanos(s.time()));
     if (mgr) mgr->pace();
   });
