@@ -11,14 +11,25 @@ pkgs=(
   nlohmann-json3-dev libvalijson-dev  # JSON Schema validation of behaviour files
   libcli11-dev             # command line of build/activa
   libcpp-httplib-dev       # the Manager's HTTP server and the client of activa push / status
+  chromium                 # the browser the Manager's web tests drive headless (Playwright downloads none)
 )
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Node.js bundles the Manager's web pages (esbuild) and runs their tests; any node >= 18 will do
+# (one that came with its own npm is kept).
+command -v npm >/dev/null || missing+=(nodejs npm)
 if ((${#missing[@]})); then
   SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
   export DEBIAN_FRONTEND=noninteractive
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The Manager's web pages: esbuild, CodeMirror, dagre and Playwright from npm, as pinned in the
+# lock file. No browser is downloaded: the tests use Debian's chromium.
+web="$(dirname "$0")/manager/web"
+if [ -f "$web/package-lock.json" ] && { [ ! -d "$web/node_modules" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; }; then
+  (cd "$web" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund)
 fi
