@@ -4,6 +4,9 @@ add_library(activa_manager STATIC ${manager_srcs})
 target_include_directories(activa_manager PUBLIC ${ACTIVA_SOURCE_DIR})
 target_link_libraries(activa_manager PUBLIC activa_language activa_platform activa_vision
   PRIVATE PkgConfig::HTTPLIB activa_warnings)
+# The web pages it serves, bundled from tools/manager/web (manager/web/CMakeLists.txt).
+target_compile_definitions(activa_manager PRIVATE ACTIVA_MANAGER_WEB_DIR="${CMAKE_BINARY_DIR}/web")
+add_subdirectory(manager/web)
 
 # The closed-loop runner is a library: `activa sim`, the acceptance tests and the benchmarks use it.
 file(GLOB runner_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runner/*.cpp)

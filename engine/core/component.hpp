@@ -199,6 +199,9 @@ class Component {
   // A state machine shows its shape and where it is; other components return false.
   virtual bool machine_structure(MachineStructure&) const { return false; }
   virtual bool machine_status(MachineStatus&) const { return false; }
+  // The Manager forces a transition (FlexBE's "force outcome"): an active state machine goes to
+  // `state` at its next step, before any guard. False if this is none or has no such state.
+  virtual bool force_state(const std::string& /*state*/) { return false; }
 
   // The children this component may activate, by name (for checkers and the engine's wiring).
   struct ChildDecl {

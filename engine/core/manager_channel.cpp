@@ -117,6 +117,9 @@ void ManagerChannel::apply_checked(Engine& engine, const ManagerCommand& c) {
     case K::ResetStats:
       engine.reset_stats(*comp);
       break;
+    case K::Force:
+      if (!comp->force_state(c.input)) return fail(c.component + " is not an active state machine with a state '" + c.input + "'");
+      break;
     case K::Host:
       break;
   }

@@ -21,10 +21,10 @@ namespace activa {
 class Engine;
 
 struct ManagerCommand {
-  enum class Kind { Activate, Deactivate, Override, Release, SetRate, ResetStats, Host };
+  enum class Kind { Activate, Deactivate, Override, Release, SetRate, ResetStats, Force, Host };
   Kind kind = Kind::Host;
   std::string component;  // ResetStats: empty for every component; Release: every input if `input` is empty
-  std::string input;
+  std::string input;      // Force: the state to go to
   double value = 0;       // Override: the input's value; SetRate: Hz (<= 0 removes the override)
   std::function<void()> host;  // Host: runs on the control loop (simulator controls, say)
   std::uint64_t id = 0;   // given by post()

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <utility>
 
 #include "engine/language/behavior_events.hpp"
 #include "engine/core/engine.hpp"
@@ -215,6 +216,14 @@ void FsmComponent::on_stop(const Context&) {
   for (const auto& a : program_->states[static_cast<std::size_t>(state_)].activations)
     if (a.target && a.rate_hz > 0) engine()->set_rate(*a.target, 0);
   state_ = -1;
+  forced_ = -1;
+}
+
+bool FsmComponent::force_state(const std::string& state) {
+  const int s = active() && program_ ? program_->state_index(state) : -1;
+  if (s < 0) return false;
+  forced_ = s;
+  return true;
 }
 
 void FsmComponent::apply_modulations(const Context& ctx) {
@@ -263,6 +272,10 @@ void FsmComponent::step(const Context& ctx) {
   bool fired = false;
   for (auto& v : any_values_) v = MachineStatus::kNotEvaluated;
   for (auto& v : state_values_) v = MachineStatus::kNotEvaluated;
+  if (forced_ >= 0) {  // the Manager's forced transition comes before every guard
+    enter(std::exchange(forced_, -1), ctx);
+    fired = true;
+  }
   for (std::size_t i = 0; i < p.any.size() && !fired; ++i) {
     const auto& t = p.any[i];
     if (t.to == state_ || t.to < 0) {
@@ -307,6 +320,7 @@ void FsmComponent::step(const Context& ctx) {
 std::shared_ptr<FsmProgram> FsmComponent::swap(std::shared_ptr<FsmProgram> program) {
   std::shared_ptr<FsmProgram> old = std::move(program_);
   program_ = std::move(program);
+  forced_ = -1;  // an index into the old program's states
   if (ports_of_ != program_.get()) adopt_ports(*program_);  // the caller did not: do it now
   set_default_rate(program_->rate_hz);
   if (!active()) {

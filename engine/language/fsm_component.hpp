@@ -38,6 +38,7 @@ class FsmComponent : public Component {
 
   bool machine_structure(MachineStructure& out) const override;
   bool machine_status(MachineStatus& out) const override;
+  bool force_state(const std::string& state) override;
 
  private:
   void declare_ports(const FsmProgram& program, const std::vector<double>* keep_params);
@@ -55,6 +56,7 @@ class FsmComponent : public Component {
 
   std::shared_ptr<FsmProgram> program_;
   int state_ = -1;
+  int forced_ = -1;  // a state the Manager forced, entered at the next step
   Nanos entered_at_ = 0;
   std::vector<Nanos> hold_any_, hold_state_;  // since when each held guard has been true, -1 if not
   std::vector<signed char> any_values_, state_values_;  // each guard's value in the last step

@@ -33,6 +33,7 @@ struct ManagedSimOptions {
   std::uint64_t seed = 7;
   bool simulator = true;  // false: a host without simulator controls (as a replay would be)
   manager::ServerOptions server;
+  double heartbeat_s = 5;  // breakpoints are released when no client was heard for this long
 };
 
 struct ManagedSim {
@@ -72,6 +73,7 @@ struct ManagedSim {
     m.listen.port = 0;  // any free port: tests never collide
     m.token = kToken;
     m.server = o.server;
+    m.heartbeat_s = o.heartbeat_s;
     session = std::make_unique<manager::ManagerSession>(
         manager::ManagedEngine{engine, library, &sim->robot(), o.simulator ? sim.get() : nullptr, o.simulator ? "sim" : "replay"},
         m);

@@ -50,6 +50,7 @@ const char* to_string(WriteResult::Status s) {
     case WriteResult::Status::Rejected: return "rejected";
     case WriteResult::Status::BadName: return "bad_name";
     case WriteResult::Status::NoVersion: return "no_version";
+    case WriteResult::Status::Clean: return "clean";
   }
   return "?";
 }
@@ -155,16 +156,21 @@ WriteResult BehaviorStore::revert(const std::string& name) {
   return r;
 }
 
-WriteResult BehaviorStore::save(const std::vector<FileUpload>& files, bool keep_versions) {
+WriteResult BehaviorStore::check(const std::vector<FileUpload>& files) const {
   WriteResult r;
   std::vector<fs::path> paths;
+  if (checked(files, paths, r)) r.status = WriteResult::Status::Clean;
+  return r;
+}
+
+bool BehaviorStore::checked(const std::vector<FileUpload>& files, std::vector<fs::path>& paths, WriteResult& r) const {
   for (const auto& f : files) {
     std::string why;
     auto p = resolve(f.name, why);
     if (!p) {
       r.status = WriteResult::Status::BadName;
       r.message = why;
-      return r;
+      return false;
     }
     paths.push_back(*p);
   }
@@ -179,18 +185,25 @@ WriteResult BehaviorStore::save(const std::vector<FileUpload>& files, bool keep_
     else
       set.push_back({paths[i].string(), files[i].text});
   }
-  const CheckedSet checked = check_behaviors(set, catalogue_);
+  const CheckedSet result = check_behaviors(set, catalogue_);
   r.diagnostics = read_diags;
-  r.diagnostics.insert(r.diagnostics.end(), checked.diagnostics.begin(), checked.diagnostics.end());
+  r.diagnostics.insert(r.diagnostics.end(), result.diagnostics.begin(), result.diagnostics.end());
   const std::string prefix = folder_.string() + "/";
   for (auto& d : r.diagnostics)
     if (d.where.file.rfind(prefix, 0) == 0) d.where.file = d.where.file.substr(prefix.size());
   sort_diagnostics(r.diagnostics);
   if (has_errors(r.diagnostics)) {
     r.status = WriteResult::Status::Rejected;
-    return r;
+    return false;
   }
+  return true;
+}
 
+WriteResult BehaviorStore::save(const std::vector<FileUpload>& files, bool keep_versions) {
+  WriteResult r;
+  std::vector<fs::path> paths;
+  if (!checked(files, paths, r)) return r;
+  const std::string prefix = folder_.string() + "/";
   std::error_code ec;
   for (std::size_t i = 0; i < files.size(); ++i) {
     const auto old = slurp(paths[i]);

@@ -31,7 +31,7 @@ struct FileUpload {
 };
 
 struct WriteResult {
-  enum class Status { Saved, Rejected, BadName, NoVersion };
+  enum class Status { Saved, Rejected, BadName, NoVersion, Clean };
   Status status = Status::Rejected;
   std::string message;        // BadName, NoVersion: why
   Diagnostics diagnostics;    // file names relative to the folder
@@ -52,6 +52,9 @@ class BehaviorStore {
   std::vector<BehaviorFileInfo> list() const;
   std::optional<std::string> read(const std::string& name, std::string& why) const;
   WriteResult write(const std::vector<FileUpload>& files);
+  // The same check as a write, saving nothing: status Clean or Rejected (the editor's
+  // diagnostics as a person types).
+  WriteResult check(const std::vector<FileUpload>& files) const;
   // Puts back the text the last write of `name` replaced (then forgets it), checked like a write.
   WriteResult revert(const std::string& name);
   std::vector<std::string> versions(const std::string& name) const;  // oldest first
@@ -60,6 +63,8 @@ class BehaviorStore {
 
  private:
   WriteResult save(const std::vector<FileUpload>& files, bool keep_versions);
+  // Checks the folder with `files` in it; false (with r's status and diagnostics) if not clean.
+  bool checked(const std::vector<FileUpload>& files, std::vector<std::filesystem::path>& paths, WriteResult& r) const;
   std::filesystem::path versions_dir() const { return folder_ / ".versions"; }
   std::vector<std::filesystem::path> version_files(const std::string& name) const;
 

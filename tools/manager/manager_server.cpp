@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "tools/manager/debugger.hpp"
 #include "tools/manager/json_view.hpp"
 #include "tools/manager/server_internal.hpp"
 
@@ -79,6 +80,7 @@ std::shared_ptr<const std::string> ManagerServer::Impl::snapshot_text() {
     parts.channel->read(s);
     json j = s.shape ? components_json(s, false) : json::object();
     if (parts.behaviors_generation) j["behaviors_generation"] = parts.behaviors_generation();
+    if (parts.debugger) j["debug"] = debug_json(parts.debugger->status());
     cache = std::make_shared<const std::string>(j.dump());
     cache_version = v;
   }
@@ -119,6 +121,14 @@ int bind_error(const std::string& host, int port) {
 
 }  // namespace
 
+std::string ServerOptions::default_web_root() {
+#ifdef ACTIVA_MANAGER_WEB_DIR
+  return ACTIVA_MANAGER_WEB_DIR;
+#else
+  return {};
+#endif
+}
+
 namespace {
 // The host part of a Host header: "127.0.0.1:7070" -> "127.0.0.1", "[::1]:7070" -> "::1".
 std::string host_name(const std::string& host) {
@@ -137,6 +147,9 @@ bool ManagerServer::Impl::authorised(const httplib::Request& req, httplib::Respo
       return false;
     }
   }
+  // The web pages are public files (tools/manager/web); everything they do goes through the API,
+  // which needs the token.
+  if (req.path.rfind("/api/", 0) != 0 && req.path != "/api" && (req.method == "GET" || req.method == "HEAD")) return true;
   // No CORS: a page from another site may not drive the robot, whatever it knows. Same-origin
   // requests (the Manager's own pages) send no Origin or the server's own.
   if (req.has_header("Origin")) {

@@ -19,6 +19,7 @@ class ManagerChannel;
 namespace activa::manager {
 
 class BehaviorStore;
+class Debugger;
 class FrameTap;
 class SimPanel;
 
@@ -28,6 +29,7 @@ struct ServerParts {
   BehaviorStore* behaviors = nullptr;
   FrameTap* frames = nullptr;
   SimPanel* sim = nullptr;  // sim backend only
+  Debugger* debugger = nullptr;  // breakpoints, pause and step (docs/manager-api.md)
   std::function<std::uint64_t()> behaviors_generation;  // any thread: reloads applied so far
   std::string backend = "sim";
 };
@@ -42,6 +44,8 @@ struct ServerOptions {
   int keep_alive_s = 5;         // an idle kept-alive connection is closed after this
   std::size_t max_body = 1 << 20;
   int frame_wait_ms = 1000;  // how long a camera request waits for a fresh frame
+  std::string web_root = default_web_root();  // the built web pages; empty or missing: none
+  static std::string default_web_root();     // the build folder's web/
 };
 
 class ManagerServer {

@@ -4,11 +4,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <thread>
+#include <utility>
 
 #include "engine/core/engine.hpp"
 #include "engine/language/behavior_library.hpp"
 #include "platform/sim/simulator.hpp"
 #include "tools/manager/behavior_store.hpp"
+#include "tools/manager/debugger.hpp"
 #include "tools/manager/frame_tap.hpp"
 #include "tools/manager/json_view.hpp"
 #include "tools/manager/sim_panel.hpp"
@@ -97,6 +99,8 @@ bool ManagerSession::start(std::string& error, std::string& note) {
   }
   if (host_.simulator) sim_ = std::make_unique<SimPanel>(*host_.simulator, options_.speed);
   listen_to_behaviors();
+  debugger_ = std::make_unique<Debugger>(static_cast<std::int64_t>(options_.heartbeat_s * 1e9));
+  debugger_->publish();
   channel_.publish(host_.engine);  // readers never see "nothing yet" once the server answers
 
   ServerParts parts;
@@ -104,6 +108,7 @@ bool ManagerSession::start(std::string& error, std::string& note) {
   parts.behaviors = store_.get();
   parts.frames = frames_.get();
   parts.sim = sim_.get();
+  parts.debugger = debugger_.get();
   parts.backend = host_.backend;
   if (BehaviorLibrary* lib = host_.library) parts.behaviors_generation = [lib] { return lib->generation(); };
   ServerOptions so = options_.server;
@@ -133,10 +138,25 @@ void ManagerSession::boundary() {
   }
   if (frames_ && host_.robot) frames_->capture(*host_.robot);
   if (sim_) sim_->publish([this](const char* type, const nlohmann::json& fields) { event(type, fields); });
+  debugger_->publish();  // before the state: a reader of the new state sees this one too
   channel_.publish(host_.engine);
 }
 
-bool ManagerSession::may_step() { return !sim_ || sim_->may_step(); }
+bool ManagerSession::may_step() {
+  if (debugger_->expire(steady_now_ns()))
+    event("breakpoints_released", {{"reason", "no client heard from for the heartbeat time-out"}, {"timeout_s", options_.heartbeat_s}});
+  switch (debugger_->gate()) {
+    case Debugger::Gate::Hold:
+      held_ = true;
+      return false;
+    case Debugger::Gate::Step:
+      return true;  // one cycle, whatever the simulator's own pause
+    case Debugger::Gate::Run:
+      break;
+  }
+  if (std::exchange(held_, false) && sim_) sim_->restart_pacing();  // no catching up on the time held
+  return !sim_ || sim_->may_step();
+}
 
 void ManagerSession::idle() {
   boundary();
@@ -149,6 +169,8 @@ void ManagerSession::pace() {
 
 void ManagerSession::transition(const Component& machine, const std::string& from, const std::string& to) {
   event("transition", {{"component", machine.name()}, {"from", from}, {"to", to}});
+  if (debugger_ && debugger_->entered(machine.name(), to, host_.engine.cycles()))
+    event("breakpoint", {{"component", machine.name()}, {"state", to}});
 }
 
 void ManagerSession::diagnostic(const Diagnostic& d) { event("diagnostic", diagnostic_fields(d)); }

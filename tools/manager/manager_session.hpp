@@ -35,6 +35,7 @@ class Simulator;
 namespace activa::manager {
 
 class BehaviorStore;
+class Debugger;
 class FrameTap;
 class SimPanel;
 
@@ -43,6 +44,7 @@ struct ManagerOptions {
   std::string token;          // empty: a random one (or read from token_file)
   std::string token_file;
   double speed = 0;           // simulator pace at the start, times real time; 0: as fast as it goes
+  double heartbeat_s = 5;     // breakpoints and a pause are released when no client was heard for this long
   ServerOptions server;       // limits and time-outs (listen and token are taken from above)
 };
 
@@ -72,8 +74,10 @@ class ManagerSession {
   // At a cycle boundary (the host's cycle hook): applies the Manager's commands, then publishes
   // the state, the camera frames and the world truth, and tells reloads, goals and falls.
   void boundary();
-  // False while the simulator is paused: the backend's loop advances neither the simulator nor
-  // the engine, and calls idle() instead.
+  // False while the simulator is paused or the engine stands at a breakpoint or an engine
+  // pause: the backend's loop advances neither the simulator nor the engine, and calls idle()
+  // instead. A single step lets one cycle through; no client heard from for heartbeat_s
+  // releases every breakpoint and the engine pause first.
   bool may_step();
   void idle();  // a boundary, then a short wait (wall clock)
   void pace();  // keeps the simulator at the chosen speed
@@ -94,6 +98,8 @@ class ManagerSession {
   std::unique_ptr<BehaviorStore> store_;
   std::unique_ptr<FrameTap> frames_;
   std::unique_ptr<SimPanel> sim_;
+  std::unique_ptr<Debugger> debugger_;
+  bool held_ = false;  // the last may_step() held the loop at a breakpoint
   std::unique_ptr<ManagerServer> server_;
   void listen_to_behaviors();
   void transition(const Component& machine, const std::string& from, const std::string& to);

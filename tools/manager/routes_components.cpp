@@ -28,14 +28,13 @@ void ManagerServer::Impl::routes() {
            {"docs", "docs/manager-api.md"},
            {"has", {{"behaviors", parts.behaviors != nullptr}, {"cameras", parts.frames != nullptr}, {"sim", parts.sim != nullptr}}}});
   });
-  http.Get("/", [](const Request&, Response& res) {
-    res.set_content("activa manager: the API is under /api/v1 (docs/manager-api.md)\n", "text/plain");
-  });
+  web_routes();
   component_routes();
   file_routes();
   sim_routes();
   camera_routes();
   stream_routes();
+  debug_routes();
 }
 
 void ManagerServer::Impl::component_routes() {

@@ -19,6 +19,7 @@ void answer(Response& res, const WriteResult& r, std::uint64_t generation) {
     case WriteResult::Status::Rejected: status = 422; break;
     case WriteResult::Status::BadName: status = 400; break;
     case WriteResult::Status::NoVersion: status = 404; break;
+    case WriteResult::Status::Clean: status = 200; break;
   }
   json j = {{"status", to_string(r.status)},
             {"saved", r.saved},
@@ -87,6 +88,12 @@ void ManagerServer::Impl::file_routes() {
     }
     const std::uint64_t g = generation();
     answer(res, b->write(up), g);
+  });
+  // The check of a write, saving nothing (the editor's diagnostics as a person types).
+  post(R"(/api/v1/behaviors/([^/]+)/check)", [store, generation](const Request& req, Response& res) {
+    BehaviorStore* b = store(res);
+    if (!b) return;
+    answer(res, b->check({{req.matches[1], req.body}}), generation());
   });
   post(R"(/api/v1/behaviors/([^/]+)/revert)", [store, generation](const Request& req, Response& res) {
     BehaviorStore* b = store(res);

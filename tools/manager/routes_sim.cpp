@@ -21,6 +21,8 @@ const char* stance_name(platform::sim::Stance s) {
   return "?";
 }
 
+const char* colour_name(platform::GoalColour c) { return c == platform::GoalColour::Yellow ? "yellow" : "sky_blue"; }
+
 json truth_json(const WorldTruth& t) {
   json others = json::array();
   for (const auto& b : t.others)
@@ -39,7 +41,8 @@ json truth_json(const WorldTruth& t) {
           {"field",
            {{"length", f.length}, {"width", f.width}, {"border", f.border}, {"goal_width", f.goal_width},
             {"centre_circle_radius", f.centre_circle_radius}, {"penalty_depth", f.penalty_depth},
-            {"penalty_width", f.penalty_width}, {"ball_diameter", f.ball_diameter}}}};
+            {"penalty_width", f.penalty_width}, {"ball_diameter", f.ball_diameter},
+            {"goal_colours", {{"plus_x", colour_name(f.plus_x_goal)}, {"minus_x", colour_name(f.minus_x_goal)}}}}}};
 }
 
 // Inside the carpet (the field and its border), where a person may put things.

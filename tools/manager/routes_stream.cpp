@@ -4,6 +4,7 @@
 // resume (Last-Event-ID) without losing any that are still kept.
 #include <chrono>
 
+#include "tools/manager/debugger.hpp"
 #include "tools/manager/json_view.hpp"
 #include "tools/manager/server_internal.hpp"
 
@@ -64,7 +65,9 @@ void ManagerServer::Impl::stream_routes() {
           out += "event: snapshot\ndata: ";
           out += *snapshot_text();
           out += "\n\n";
-          return sink.write(out.data(), out.size());  // false once the client is gone: the stream ends
+          if (!sink.write(out.data(), out.size())) return false;  // the client is gone: the stream ends
+          if (parts.debugger) parts.debugger->heard(steady_now_ns());  // a page is there
+          return true;
         },
         [this](bool) { streams.fetch_sub(1); });
   });

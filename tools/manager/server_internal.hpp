@@ -40,6 +40,8 @@ struct ManagerServer::Impl {
   void sim_routes();
   void camera_routes();
   void stream_routes();
+  void debug_routes();
+  void web_routes();
   bool authorised(const httplib::Request& req, httplib::Response& res) const;
   // POST routes: httplib answers 400 to a POST without Content-Length (`curl -X POST URL`)
   // before any plain handler runs, so they take the body themselves, and only if one is sent.

@@ -52,8 +52,10 @@ class SimPanel {
   // ---- Any thread ----
   WorldTruth truth() const;
 
- private:
+  // After the loop stood still (at a breakpoint): the pace counts from now.
   void restart_pacing();
+
+ private:
 
   platform::sim::Simulator& sim_;
   bool paused_ = false;

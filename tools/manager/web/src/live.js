@@ -18,6 +18,13 @@ export class Live {
     this.loop();
   }
 
+  // Connects again now (another run started: its events count from 1).
+  restart() {
+    this.lastEvent = 0;
+    this.retry = 0;
+    if (this.abort) this.abort.abort();
+  }
+
   stop() {
     this.stopped = true;
     if (this.abort) this.abort.abort();
@@ -30,7 +37,7 @@ export class Live {
       if (this.stopped) return;
       this.on.status('reconnecting');
       await new Promise((r) => setTimeout(r, this.retry));
-      this.retry = Math.min(this.retry * 2, 2000);
+      this.retry = Math.min(Math.max(this.retry * 2, 250), 2000);
     }
   }
 
@@ -85,8 +92,12 @@ export class Live {
     if (id !== null) this.lastEvent = Number(id);
     if (!data) return;
     const t0 = performance.now();  // the update's cost counts from the parse
-    const parsed = JSON.parse(data);
-    if (type === 'snapshot') this.on.snapshot(parsed, t0);
-    else if (type === 'event') this.on.event(parsed);
+    try {
+      const parsed = JSON.parse(data);
+      if (type === 'snapshot') this.on.snapshot(parsed, t0);
+      else if (type === 'event') this.on.event(parsed);
+    } catch (e) {
+      console.error(e);  // a page's fault: said, and the stream goes on
+    }
   }
 }

@@ -110,7 +110,7 @@ class App {
     if (!s.components) return;
     if (prev && s.cycle < prev.cycle) {
       // Another run (the process restarted): its events count from 1 again.
-      this.live.lastEvent = 0;
+      this.live.restart();
       this.events = [];
     }
     if (this.shape && !this.fetching && (s.behaviors_generation !== this.shape.behaviors_generation ||

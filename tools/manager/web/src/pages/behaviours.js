@@ -148,12 +148,13 @@ class MachineCard {
 class Timeline {
   constructor() {
     this.el = h('div.timeline');
+    this.width = 900;
+    new ResizeObserver((e) => (this.width = Math.max(300, Math.min(1400, e[0].contentRect.width || 900)))).observe(this.el);
     this.canvas = h('canvas', { width: 900, height: 10 });
     this.list = h('ol.transitions', { dataset: { role: 'transitions' } });
     this.el.append(this.canvas, this.list);
     this.lanes = new Map();  // machine -> [{state, t}]
     this.recent = [];
-    this.dirty = true;
   }
 
   seed(name, m) {
@@ -161,7 +162,6 @@ class Timeline {
     const lane = [];
     for (const r of m.transitions || []) lane.push({ state: r.to, t: r.t });
     this.lanes.set(name, lane);
-    this.dirty = true;
   }
 
   add(machine, from, to, t) {
@@ -173,14 +173,13 @@ class Timeline {
     if (this.recent.length > 12) this.recent.shift();
     this.list.prepend(h('li', h('span.t', `${fmt(t, 2)} s`), ` ${machine}: ${from || '·'} → `, h('strong', to)));
     while (this.list.children.length > 12) this.list.lastChild.remove();
-    this.dirty = true;
   }
 
   draw(now) {
     const names = [...this.lanes.keys()];
     const laneH = 16, labelW = 90;
     const c = this.canvas;
-    const width = Math.max(300, Math.min(1400, this.el.clientWidth || 900));
+    const width = Math.round(this.width);
     const height = names.length * laneH + 14;
     if (c.width !== width || c.height !== height) {
       c.width = width;

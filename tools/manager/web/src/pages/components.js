@@ -137,7 +137,7 @@ class Card {
   toggle() {
     const c = this.live;
     const want = this.active.checked;
-    this.active.checked = c ? c.active : !want;  // the snapshot tells what happened
+    this.pending = performance.now();  // the box stays as ticked until the snapshot can tell
     if (want) return this.app.command(() => this.app.api.post(`${this.base}/activate`));
     if (c && !c.manager_holds) {
       this.app.notice(`${this.name} is held by ${c.holders.join(', ')}: the Manager releases only its own hold`, 'info');
@@ -155,7 +155,7 @@ class Card {
 
   update(c) {
     this.live = c;
-    if (this.active.checked !== c.active) this.active.checked = c.active;
+    if (this.active.checked !== c.active && !(performance.now() - (this.pending || 0) < 1500)) this.active.checked = c.active;
     setClass(this.el, 'on', c.active);
     setClass(this.el, 'held', c.manager_holds);
     setText(this.holders, c.holders.length ? `held by ${c.holders.join(', ')} (${c.holders.length})` : '');
@@ -225,6 +225,7 @@ class InputRow {
 
   send(v) {
     this.touched = performance.now();
+    this.shown = undefined;
     return this.app.command(() => this.app.api.put(this.path, { value: v }));
   }
 
@@ -234,9 +235,9 @@ class InputRow {
     if (performance.now() - this.touched > 1000 && document.activeElement !== c) {
       if (this.spec.type === 'bool') {
         if (c.checked !== i.value) c.checked = i.value;
-      } else {
-        const want = this.spec.type === 'enum' ? i.value : String(i.value ?? '');
-        if (c.value !== want) c.value = want;
+      } else if (this.shown !== i.value) {
+        c.value = this.spec.type === 'enum' ? i.value : String(i.value ?? '');  // a slider rounds it to its step
+        this.shown = i.value;
       }
     }
     setText(this.value, fmt(i.value, 3));

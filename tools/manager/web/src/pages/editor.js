@@ -112,7 +112,7 @@ export class EditorPage {
     const seq = ++this.lintSeq;
     let r;
     try {
-      r = await this.app.api.post(`/behaviors/${enc(this.name)}/check`, { text });
+      r = await this.app.api.post(`/behaviors/${enc(this.name)}/check`, text);
     } catch {
       return [];
     }
