@@ -1,6 +1,6 @@
 // The Manager's pages in Debian's chromium against a real `activa sim` (issue 13): every check
 // goes through the page and is confirmed against the API.
-import { test, expect, until } from './robot.mjs';
+import { test, expect, until, updates } from './robot.mjs';
 
 const card = (page, name) => page.locator(`article.card[data-component="${name}"]`);
 const machine = (page, name) => page.locator(`article.machine[data-machine="${name}"]`);
@@ -18,7 +18,7 @@ test('loads with no console errors and shows every component', async ({ page, ro
   await expect(page.locator('article.card')).toHaveCount(components.length);
   // The activation tree shows who holds the player and its refcount.
   await expect(page.locator('.tree li[data-tree="Player"] > .refcount').first()).toHaveText('×1');
-  await page.waitForTimeout(1500);  // a few live updates
+  await updates(page, 10);  // a few live updates: values, statistics and CPU histories drawn
   await page.screenshot({ path: info.outputPath('components.png'), fullPage: true });
   expect(errors).toEqual([]);
 });
@@ -44,10 +44,12 @@ test('Turn: the checkbox activates it, a slider modulates it, 5 Hz sets its rate
   await rate.press('Enter');
   const slowed = await until(() => robot.component('Turn'), (c) => c.rate.manager_hz === 5 && c.stats.runs >= 15, { what: 'Turn at 5 Hz', timeout: 30_000 });
   expect(slowed.rate.set_hz).toBe(5);
-  // Statistics over the last second: reset them, then let it run a few seconds.
+  // The effective rate over 3 s at 5 Hz alone: reset the statistics (the runs at 10 Hz before
+  // go), then wait for 16 runs after the reset.
   await page.locator('button', { hasText: 'Reset statistics' }).click();
-  await page.waitForTimeout(3500);
-  const c = await robot.component('Turn');
+  await until(() => robot.component('Turn'), (c) => c.stats.runs < slowed.stats.runs, { what: 'statistics reset' });
+  const c = await until(() => robot.component('Turn'), (t) => t.stats.runs >= 16, { what: '16 runs at 5 Hz', timeout: 30_000 });
+  await updates(page, 2);  // the page has shown a snapshot at least that new
   expect(c.rate.effective_hz).toBeGreaterThan(4.5);
   expect(c.rate.effective_hz).toBeLessThan(5.5);
   const shown = Number(await turn.locator('[data-role=effective-rate]').textContent());
@@ -107,18 +109,23 @@ test('Behaviours: force a transition; a breakpoint pauses, step runs one cycle, 
   expect(hit.debug.hit).toMatchObject({ component: 'SearchBall', state: 'HeadSearch' });
   await expect(page.locator('[data-role=debug]')).toHaveClass(/paused/);
   const c0 = hit.cycle;
-  await page.waitForTimeout(500);
+  await updates(page, 5);  // half a second of the page's live stream
   expect((await robot.snapshot()).cycle).toBe(c0);  // the engine stays where it stopped
 
   await page.locator('button[data-role=step]').click();
   const stepped = await until(() => robot.snapshot(), (s) => s.cycle > c0, { what: 'one step' });
-  await page.waitForTimeout(300);
+  await updates(page, 3);
   expect((await robot.snapshot()).cycle).toBe(c0 + 1);
   expect(stepped.debug.paused).toBe(true);
 
-  // The page goes away: within about 5 s the robot releases the breakpoint and plays on.
+  // The page goes away: 5 s after it was last heard from (its stream's last snapshot), the robot
+  // releases the breakpoint and plays on; not before (the test's own reads are no heartbeat).
+  const closed = Date.now();
   await context.close();
   const released = await until(() => robot.snapshot(), (s) => !s.debug.paused && s.debug.breakpoints.length === 0, { timeout: 15_000, what: 'released' });
+  expect(Date.now() - closed).toBeGreaterThan(4000);
+  const told = (await robot.get('/events?since=0')).events.filter((e) => e.type === 'breakpoints_released');
+  expect(told.length).toBe(1);
   await until(() => robot.snapshot(), (s) => s.cycle > released.cycle + 5, { what: 'playing again' });
 });
 
@@ -219,7 +226,7 @@ test('a wrong token is refused with a clear message; the page reconnects after a
 
 test('speed: scripting per 10 Hz update and the first load', async ({ page, robot, errors }) => {
   await openPage(page, robot);
-  await page.waitForTimeout(6000);
+  await updates(page, 70);  // 7 s of 10 Hz updates; the first 10 (the page settling) are left out
   const m = await page.evaluate(() => {
     const d = performance.getEntriesByName('activa-update').map((e) => e.duration).slice(10).sort((a, b) => a - b);
     const bytes = [performance.getEntriesByType('navigation')[0], ...performance.getEntriesByType('resource')]

@@ -117,3 +117,10 @@ export async function until(f, check, { timeout = 20_000, what = 'condition' } =
     await new Promise((r) => setTimeout(r, 100));
   }
 }
+
+// Waits until the page has handled `n` more live snapshots (its update counter), however long
+// the robot takes to send them: a wait on the page's own progress, not on the clock.
+export async function updates(page, n, timeout = 30_000) {
+  const from = await page.evaluate(() => window.activaManager.updates);
+  await page.waitForFunction((k) => window.activaManager.updates >= k, from + n, { timeout });
+}
