@@ -19,3 +19,7 @@ file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(activa main.cpp command.cpp ${srcs})
 target_link_libraries(activa PRIVATE activa_all activa_warnings CLI11::CLI11)
 set_target_properties(activa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# `activa sim` serves the pages: building it bundles them too (when npm ci has been run).
+if(TARGET activa_manager_web)
+  add_dependencies(activa activa_manager_web)
+endif()

@@ -2,7 +2,8 @@
 # Installs what is missing, builds, and runs every test twice: a normal Release build (build/)
 # and an AddressSanitizer + UBSan build (build-asan/); then the Manager's tests, whose threads
 # hand commands and snapshots to the control loop, a third time under ThreadSanitizer
-# (build-tsan/, only the targets they need). Exits non-zero on any failure.
+# (build-tsan/, only the targets they need); the web pages' browser tests run against build/.
+# Exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
@@ -10,6 +11,9 @@ jobs=$(nproc)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
+# The Manager's pages in Debian's chromium against build/activa (skipped, saying why, only where
+# no browser could be installed); screenshots in build/web-test-results/.
+bash tools/web-test.sh
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACTIVA_SANITIZE=ON -DACTIVA_BUILD_BENCH=OFF
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

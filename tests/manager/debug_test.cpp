@@ -1,6 +1,9 @@
 // Behaviour debugging through the Manager (issue 13): a forced transition, a breakpoint on
 // entering a state that holds the loop between cycles, single cycles from there, and the
 // heartbeat after which the robot releases every breakpoint (5 s, as Groot2 does).
+#include <chrono>
+#include <thread>
+
 #include "tests/manager/fixture.hpp"
 #include "tools/manager/debugger.hpp"
 
@@ -101,7 +104,7 @@ TEST(ManagerDebug, ForceATransition) {
 }
 
 TEST(ManagerDebug, ABreakpointHoldsTheLoopAndStepRunsOneCycle) {
-  ManagedSim m({.heartbeat_s = 3600});  // this test's own pace must not release it
+  ManagedSim m({.server = {}, .heartbeat_s = 3600});  // this test's own pace must not release it
   searching(m);
   const auto c = m.client();
   c.post("/api/v1/components/SearchBall/force", R"({"to": "BodySearch"})");
@@ -147,19 +150,31 @@ TEST(ManagerDebug, ABreakpointHoldsTheLoopAndStepRunsOneCycle) {
 }
 
 TEST(ManagerDebug, NoClientHeardFromReleasesEveryBreakpoint) {
-  ManagedSim m({.heartbeat_s = 0});  // any time at all without a client is too long
+  ManagedSim m({.server = {}, .heartbeat_s = 0.3});  // wall-clock seconds without a client
   searching(m);
   const auto c = m.client();
-  c.post("/api/v1/engine/pause", "");
-  c.put("/api/v1/breakpoints/SearchBall/HeadSearch", "{}");
-  m.cycle();  // applied, then released at the same boundary: nobody is heard from in between
-  EXPECT_TRUE(m.cycle()) << "the loop plays on";
+  ASSERT_EQ(c.post("/api/v1/engine/pause", "").status, 202);  // each counts as hearing from it
+  ASSERT_EQ(c.put("/api/v1/breakpoints/SearchBall/HeadSearch", "{}").status, 202);
+  const auto heard = std::chrono::steady_clock::now();
+  m.cycle();  // applied at this boundary
+  EXPECT_FALSE(m.cycle()) << "the engine stands";
+  EXPECT_TRUE(m.get("/api/v1/debug")["paused"].get<bool>());
+  // Nobody is heard from (reads are no heartbeat): held until the time-out, then it plays on.
+  bool ran = false;
+  for (int i = 0; i < 2000 && !ran; ++i) {
+    ran = m.cycle();
+    if (!ran) std::this_thread::sleep_for(std::chrono::milliseconds(2));  // as the loop's idle() does
+  }
+  ASSERT_TRUE(ran) << "never released";
+  EXPECT_GE(std::chrono::steady_clock::now() - heard, std::chrono::milliseconds(300));
+  m.cycle();
   const json d = m.get("/api/v1/debug");
   EXPECT_FALSE(d["paused"].get<bool>());
   EXPECT_TRUE(d["breakpoints"].empty());
-  bool told = false;
-  for (const auto& e : m.client().get("/api/v1/events").json()["events"]) told |= e["type"] == "breakpoints_released";
-  EXPECT_TRUE(told);
+  int told = 0;
+  const json events = m.client().get("/api/v1/events?since=0").json()["events"];
+  for (const auto& e : events) told += e["type"] == "breakpoints_released";
+  EXPECT_EQ(told, 1) << events.dump();
 }
 
 TEST(ManagerDebug, CheckAFileWithoutSavingIt) {

@@ -2,23 +2,25 @@
 // repository's own), under a policy that lets a page load nothing from elsewhere; never a file
 // outside their folder; the API still needs the token. Without built pages the root says how
 // to build them.
-#include <httplib.h>
-
 #include <filesystem>
 
 #include "tests/manager/fixture.hpp"
+// After the fixture: httplib brings <resolv.h>, whose `_res` macro breaks Eigen's headers.
+#include <httplib.h>
 
 namespace activa::test {
 namespace {
 
 TEST(ManagerWeb, ServesThePagesWithoutTheTokenAndTheApiWithIt) {
-  TempDir web;
+  TempDir web("-site");  // not the fixture's own folder, which it empties
   std::filesystem::create_directories(web.file("site/chunks"));
   web.write("site/index.html", "<!doctype html><title>activa Manager</title>");
   web.write("site/app.js", "export const x = 1;");
   web.write("site/chunks/editor.js", "export const y = 2;");
   web.write("secret.txt", "not for the web");
-  ManagedSim m({.server = {.web_root = web.file("site")}});
+  ManagedSimOptions o;
+  o.server.web_root = web.file("site");
+  ManagedSim m(o);
   m.cycle();
   httplib::Client c("127.0.0.1", m.session->port());
 
@@ -44,7 +46,9 @@ TEST(ManagerWeb, ServesThePagesWithoutTheTokenAndTheApiWithIt) {
 }
 
 TEST(ManagerWeb, WithoutBuiltPagesTheRootSaysHowToBuildThem) {
-  ManagedSim m({.server = {.web_root = ""}});
+  ManagedSimOptions o;
+  o.server.web_root = "";  // none
+  ManagedSim m(o);
   m.cycle();
   httplib::Client c("127.0.0.1", m.session->port());
   const auto r = c.Get("/");

@@ -11,9 +11,10 @@ namespace activa::test {
 
 class TempDir {
  public:
-  TempDir() {
+  // `suffix` tells apart two folders of one test (the name is the test's).
+  explicit TempDir(const std::string& suffix = "") {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("activa-") + (info ? info->test_suite_name() : "x") + "-" + (info ? info->name() : "y");
+    std::string name = std::string("activa-") + (info ? info->test_suite_name() : "x") + "-" + (info ? info->name() : "y") + suffix;
     path_ = std::filesystem::temp_directory_path() / name;
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);

@@ -172,14 +172,19 @@ void ManagerServer::Impl::post(const std::string& pattern, httplib::Server::Hand
                                                           const httplib::ContentReader& read) {
     httplib::Request with_body = req;  // `matches` still points into req.path, which outlives the call
     if (req.has_header("Content-Length") || req.has_header("Transfer-Encoding")) {
-      if (req.get_header_value<std::uint64_t>("Content-Length") > options.max_body) return fail(res, 413, "the body is over the limit");
+      // An over-long body is read to its end (up to 4 times the limit) and dropped before the
+      // 413: a client still sending when the socket closed would see a reset, not the answer.
+      const std::uint64_t length = req.get_header_value<std::uint64_t>("Content-Length");
+      const bool too_long = length > options.max_body;
+      std::uint64_t got = 0;
       bool over = false;
       const bool read_all = read([&](const char* data, std::size_t n) {
-        with_body.body.append(data, n);
-        over = with_body.body.size() > options.max_body;
-        return !over;
+        got += n;
+        if (!too_long) with_body.body.append(data, n);
+        over = got > options.max_body;
+        return !over || (too_long && got <= 4 * static_cast<std::uint64_t>(options.max_body));
       });
-      if (over) return fail(res, 413, "the body is over the limit");
+      if (too_long || over) return fail(res, 413, "the body is over the limit");
       if (!read_all) return fail(res, 400, "the body could not be read");
     }
     handler(with_body, res);

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "tools/manager/access.hpp"
@@ -44,8 +45,10 @@ struct ServerOptions {
   int keep_alive_s = 5;         // an idle kept-alive connection is closed after this
   std::size_t max_body = 1 << 20;
   int frame_wait_ms = 1000;  // how long a camera request waits for a fresh frame
-  std::string web_root = default_web_root();  // the built web pages; empty or missing: none
-  static std::string default_web_root();     // the build folder's web/
+  // The built web pages: unset, the build folder's web/ (default_web_root()); empty: none.
+  // (An optional, not a call in the initializer: GCC 12 warns about such aggregates.)
+  std::optional<std::string> web_root;
+  static std::string default_web_root();
 };
 
 class ManagerServer {

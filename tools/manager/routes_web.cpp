@@ -13,7 +13,7 @@ using httplib::Response;
 
 void ManagerServer::Impl::web_routes() {
   std::error_code ec;
-  const std::string& dir = options.web_root;
+  const std::string dir = options.web_root ? *options.web_root : ServerOptions::default_web_root();
   if (!dir.empty() && std::filesystem::is_regular_file(std::filesystem::path(dir) / "index.html", ec)) {
     http.set_mount_point("/", dir,
                          {{"Content-Security-Policy",

@@ -149,19 +149,22 @@ test('Editor: an applied guard threshold changes the running behaviour; a broken
   // The running behaviour: HeadSearch now gives way after 0.6 s of simulated time.
   await robot.api('POST', '/components/SearchBall/activate');
   await until(() => robot.component('SearchBall'), (c) => c.active, { what: 'SearchBall active' });
+  // Forced into HeadSearch (the new guard may already have sent it on): the first entry after
+  // the force, and the first way out after that entry.
+  const forcedAt = (await robot.snapshot()).sim_time;
   await robot.api('POST', '/components/SearchBall/force', { to: 'HeadSearch' });
-  const left = await until(() => robot.component('SearchBall'), (c) => {
-    const t = c.machine.transitions;
-    const n = t.length;
-    return n >= 2 && t[n - 2].to === 'HeadSearch' && t[n - 1].to === 'BodySearch';
-  }, { what: 'HeadSearch -> BodySearch', timeout: 20_000 });
-  const t = left.machine.transitions;
-  const held = t[t.length - 1].t - t[t.length - 2].t;
+  const entry = (c) => c.machine.transitions.find((x) => x.to === 'HeadSearch' && x.t >= forcedAt);
+  const exit = (c, e) => e && c.machine.transitions.find((x) => x.from === 'HeadSearch' && x.to === 'BodySearch' && x.t > e.t);
+  const left = await until(() => robot.component('SearchBall'), (c) => exit(c, entry(c)), { what: 'HeadSearch -> BodySearch after the force', timeout: 20_000 });
+  const held = exit(left, entry(left)).t - entry(left).t;
   expect(held).toBeGreaterThan(0.5);
   expect(held).toBeLessThan(1.0);  // 0.6 s now; 9 s before the edit
 
-  // A broken edit: a Lua syntax error in the same guard.
+  // A broken edit: a Lua syntax error in the same guard. The robot's checker marks it as it is
+  // typed (a check that saves nothing), then Apply is refused.
   await replaceInEditor(page, 'state_time >= 0.2 * params.sweep_s', 'state_time >= 0.2 * params.sweep_s +');
+  await expect(page.locator('[data-role=editor-status]')).toContainText('edited, not applied');
+  await expect(page.locator(`[data-role=diagnostics] li.error[data-line="${guardLine}"]`).first()).toBeVisible();
   await page.locator('button[data-role=apply]').click();
   await expect(page.locator('[data-role=editor-status]')).toContainText('rejected');
   const diag = page.locator(`[data-role=diagnostics] li.error[data-line="${guardLine}"]`);
@@ -178,6 +181,15 @@ test('Editor: an applied guard threshold changes the running behaviour; a broken
   expect(still.states.find((s) => s.name === 'HeadSearch').transitions[0].when).toBe('state_time >= 0.2 * params.sweep_s');
   const s0 = await robot.snapshot();
   await until(() => robot.snapshot(), (s) => s.cycle > s0.cycle + 10, { what: 'still playing' });
+
+  // Completion from the schema: a top-level key typed at the start of a new line.
+  await page.evaluate(() => {
+    const view = window.activaManager.pages.editor.view;
+    view.dispatch({ changes: { from: 0, insert: '\n' }, selection: { anchor: 0 } });
+    view.focus();
+  });
+  await page.keyboard.type('rat');
+  await expect(page.locator('.cm-tooltip-autocomplete li', { hasText: 'rate_hz' })).toBeVisible();
   expect(errors.filter((e) => !/status of 422/.test(e))).toEqual([]);
 });
 
