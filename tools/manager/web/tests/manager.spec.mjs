@@ -241,14 +241,16 @@ test('speed: scripting per 10 Hz update and the first load', async ({ page, robo
   await updates(page, 70);  // 7 s of 10 Hz updates; the first 10 (the page settling) are left out
   const m = await page.evaluate(() => {
     const d = performance.getEntriesByName('activa-update').map((e) => e.duration).slice(10).sort((a, b) => a - b);
-    const bytes = [performance.getEntriesByType('navigation')[0], ...performance.getEntriesByType('resource')]
+    // What the first load fetched (the live stream is no page file): bytes on the wire.
+    const files = [performance.getEntriesByType('navigation')[0], ...performance.getEntriesByType('resource')]
       .filter((e) => !e.name.includes('/api/'))
-      .reduce((n, e) => n + (e.transferSize || 0), 0);
+      .map((e) => ({ name: new URL(e.name).pathname, bytes: e.transferSize || 0, body: e.encodedBodySize || 0 }));
+    const bytes = files.reduce((n, f) => n + Math.max(f.bytes, f.body), 0);
     const mean = d.reduce((a, b) => a + b, 0) / d.length;
-    return { n: d.length, mean, median: d[Math.floor(d.length / 2)], p95: d[Math.floor(d.length * 0.95)], max: d[d.length - 1], bytes,
+    return { n: d.length, mean, median: d[Math.floor(d.length / 2)], p95: d[Math.floor(d.length * 0.95)], max: d[d.length - 1], bytes, files,
       components: document.querySelectorAll('article.card').length };
   });
-  console.log(`manager web: ${m.components} components, scripting per update over ${m.n} updates: mean ${m.mean.toFixed(2)} ms, median ${m.median.toFixed(2)} ms, p95 ${m.p95.toFixed(2)} ms, max ${m.max.toFixed(2)} ms; first load ${(m.bytes / 1024).toFixed(1)} KiB`);
+  console.log(`manager web: ${m.components} components, scripting per update over ${m.n} updates: mean ${m.mean.toFixed(2)} ms, median ${m.median.toFixed(2)} ms, p95 ${m.p95.toFixed(2)} ms, max ${m.max.toFixed(2)} ms; first load ${(m.bytes / 1024).toFixed(1)} KiB (${m.files.map((f) => `${f.name} ${f.bytes}`).join(', ')})`);
   expect(m.n).toBeGreaterThan(30);
   expect(m.bytes).toBeLessThanOrEqual(500 * 1024);
   expect(errors).toEqual([]);

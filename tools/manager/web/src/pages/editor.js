@@ -6,6 +6,7 @@
 import { EditorView, basicSetup } from 'codemirror';
 import { EditorState, Compartment } from '@codemirror/state';
 import { keymap } from '@codemirror/view';
+import { autocompletion } from '@codemirror/autocomplete';
 import { yaml } from '@codemirror/lang-yaml';
 import { linter, lintGutter, setDiagnostics, forceLinting } from '@codemirror/lint';
 import { h, setText } from '../dom.js';
@@ -41,7 +42,8 @@ export class EditorPage {
       extensions: [
         basicSetup,
         yaml(),
-        EditorState.languageData.of(() => [{ autocomplete: completionSource(() => this.app.shape) }]),
+        // The override, not the YAML language's data: this file's keys, names and values only.
+        autocompletion({ override: [completionSource(() => this.app.shape)] }),
         lintGutter(),
         linter((view) => this.lint(view), { delay: 700 }),
         keymap.of([{ key: 'Mod-s', preventDefault: true, run: () => { this.apply(); return true; } }]),
