@@ -11,7 +11,6 @@ pkgs=(
   nlohmann-json3-dev libvalijson-dev  # JSON Schema validation of behaviour files
   libcli11-dev             # command line of build/activa
   libcpp-httplib-dev       # the Manager's HTTP server and the client of activa push / status
-  chromium                 # the browser the Manager's web tests drive headless (Playwright downloads none)
 )
 missing=()
 for p in "${pkgs[@]}"; do
@@ -25,6 +24,14 @@ if ((${#missing[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The browser the Manager's web tests drive headless (Playwright downloads none). Where it
+# cannot be installed, everything else still is, and tools/web-test.sh says it skips.
+if ! command -v chromium >/dev/null; then
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  { $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends chromium; } ||
+    echo "install-deps: chromium could not be installed; the Manager's browser tests will be skipped" >&2
 fi
 
 # The Manager's web pages: esbuild, CodeMirror, dagre and Playwright from npm, as pinned in the
