@@ -212,6 +212,15 @@ test('Field: the robot and the ball as they are; click places the ball; pause an
   await page.locator('button[data-role=step]').click();
   await until(() => robot.get('/sim'), (t) => t.sim_time > t0, { what: 'a step' });
   await expect(page.locator('button[data-role=pause]')).toHaveText('Resume');
+  // Drag the robot (paused, so that it stays where it is put): it goes where it is dropped.
+  const at = (p) => ({ x: box.x + ((p.x + W / 2) / W) * box.width, y: box.y + ((H / 2 - p.y) / H) * box.height });
+  const from = at((await robot.get('/sim')).robot), to = at({ x: -1.5, y: 0.5 });
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(to.x, to.y, { steps: 8 });
+  await page.mouse.up();
+  const moved = await until(() => robot.get('/sim'), (t) => Math.hypot(t.robot.x + 1.5, t.robot.y - 0.5) < 0.1, { what: 'robot placed' });
+  expect(Math.hypot(moved.ball.x - x, moved.ball.y - y)).toBeLessThan(0.15);  // the drop put no ball there
   await page.screenshot({ path: info.outputPath('field.png') });
   await page.locator('button[data-role=pause]').click();
   await until(() => robot.get('/sim'), (t) => !t.paused, { what: 'resumed' });
