@@ -190,6 +190,14 @@ test('Editor: an applied guard threshold changes the running behaviour; a broken
   });
   await page.keyboard.type('rat');
   await expect(page.locator('.cm-tooltip-autocomplete li', { hasText: 'rate_hz' })).toBeVisible();
+
+  // Revert: the robot goes back one version (the file before the applied edit), and runs it.
+  await page.keyboard.press('Escape');
+  await page.locator('button[data-role=revert]').click();
+  await expect(page.locator('[data-role=editor-status]')).toContainText('reverted');
+  await expect(editor).toContainText('state_time >= 3 * params.sweep_s');
+  expect(await robot.get('/behaviors/search_ball.yaml')).toBe(text);
+  await until(() => robot.component('SearchBall'), (c) => c.machine.structure.states.find((x) => x.name === 'HeadSearch').transitions[0].when === 'state_time >= 3 * params.sweep_s', { what: 'the reverted version running' });
   expect(errors.filter((e) => !/status of 422/.test(e))).toEqual([]);
 });
 
