@@ -8,6 +8,7 @@ import { svg } from './dom.js';
 const CHAR = 6.6;    // px per character at the labels' 11px monospace font
 const LINE = 14;     // px per line in a state box
 const MAX_GUARD = 34;  // characters of a guard shown on its arrow; the whole one in the tooltip
+const LOOP = 34;     // px a transition of a state to itself takes beside the box
 
 export const ANY = '(any)';
 
@@ -29,7 +30,9 @@ export function drawMachine(structure, id) {
     const lines = st.activates.length ? st.activates : ['(nothing)'];
     const w = Math.max(st.name.length * 7.6, ...lines.map((l) => l.length * CHAR)) + 22;
     const hgt = LINE * (lines.length + 1) + 12;
-    g.setNode(st.name, { width: w, height: hgt });
+    // Room beside the box for a loop back to itself and its label (see selfLoop).
+    const loops = st.transitions.filter((t) => t.to === st.name).map((t) => guardLabel(t).length * CHAR + 8 + LOOP);
+    g.setNode(st.name, { width: w + 2 * Math.max(0, ...loops), height: hgt });
     boxes.set(st.name, { name: st.name, lines, w, h: hgt });
   }
   if (structure.any.length) g.setNode(ANY, { width: 56, height: 26 });
@@ -37,7 +40,9 @@ export function drawMachine(structure, id) {
   const addEdge = (from, t, index) => {
     const name = `${from}#${index}`;
     const label = guardLabel(t);
-    g.setEdge(from, t.to, { label, width: label.length * CHAR + 8, height: 16, labelpos: 'c' }, name);
+    // A state's transition to itself is drawn by hand after the layout (dagre's loops come out
+    // as a stray line); the others are laid out with their labels.
+    if (from !== t.to) g.setEdge(from, t.to, { label, width: label.length * CHAR + 8, height: 16, labelpos: 'c' }, name);
     edges.push({ from, index, t, name, label });
   };
   structure.any.forEach((t, i) => addEdge(ANY, t, i));
@@ -73,9 +78,8 @@ export function drawMachine(structure, id) {
   }
 
   for (const e of edges) {
-    const ge = g.edge({ v: e.from, w: e.t.to, name: e.name });
-    const pts = ge.points;
-    const d = pts.map((p, i) => `${i ? 'L' : 'M'}${p.x.toFixed(1)},${p.y.toFixed(1)}`).join(' ');
+    const ge = e.from === e.t.to ? selfLoop(g.node(e.from), boxes.get(e.from).w, e.label) : g.edge({ v: e.from, w: e.t.to, name: e.name });
+    const d = ge.d || ge.points.map((p, i) => `${i ? 'L' : 'M'}${p.x.toFixed(1)},${p.y.toFixed(1)}`).join(' ');
     const path = svg('path', { d, class: 'edge-line', 'marker-end': `url(#arrow-${id})` });
     const hit = svg('path', { d, class: 'edge-hit' });  // a wider invisible stroke to click
     const lw = e.label.length * CHAR + 8;
@@ -89,4 +93,12 @@ export function drawMachine(structure, id) {
     e.el = grp;
   }
   return { el: root, states, edges };
+}
+
+// A loop out of the right side of a state's box (`w` wide, centred in its node) and back, its
+// label to the right of it, in the room the node was given.
+function selfLoop(n, w, label) {
+  const right = n.x + w / 2, r = 12;
+  const d = `M${right},${n.y - 8} C${right + 2 * r},${n.y - 8 - r} ${right + 2 * r},${n.y + 8 + r} ${right},${n.y + 8}`;
+  return { d, x: right + LOOP + (label.length * CHAR + 8) / 2 - 4, y: n.y };
 }
