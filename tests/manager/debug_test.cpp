@@ -154,8 +154,8 @@ TEST(ManagerDebug, NoClientHeardFromReleasesEveryBreakpoint) {
   searching(m);
   const auto c = m.client();
   ASSERT_EQ(c.post("/api/v1/engine/pause", "").status, 202);  // each counts as hearing from it
+  const auto heard = std::chrono::steady_clock::now();  // the robot hears the next one after this
   ASSERT_EQ(c.put("/api/v1/breakpoints/SearchBall/HeadSearch", "{}").status, 202);
-  const auto heard = std::chrono::steady_clock::now();
   m.cycle();  // applied at this boundary
   EXPECT_FALSE(m.cycle()) << "the engine stands";
   EXPECT_TRUE(m.get("/api/v1/debug")["paused"].get<bool>());
