@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "tools/manager/debugger.hpp"
 #include "tools/manager/json_view.hpp"
 #include "tools/manager/server_internal.hpp"
 
@@ -79,6 +80,7 @@ std::shared_ptr<const std::string> ManagerServer::Impl::snapshot_text() {
     parts.channel->read(s);
     json j = s.shape ? components_json(s, false) : json::object();
     if (parts.behaviors_generation) j["behaviors_generation"] = parts.behaviors_generation();
+    if (parts.debugger) j["debug"] = debug_json(parts.debugger->status());
     cache = std::make_shared<const std::string>(j.dump());
     cache_version = v;
   }
@@ -119,6 +121,14 @@ int bind_error(const std::string& host, int port) {
 
 }  // namespace
 
+std::string ServerOptions::default_web_root() {
+#ifdef ACTIVA_MANAGER_WEB_DIR
+  return ACTIVA_MANAGER_WEB_DIR;
+#else
+  return {};
+#endif
+}
+
 namespace {
 // The host part of a Host header: "127.0.0.1:7070" -> "127.0.0.1", "[::1]:7070" -> "::1".
 std::string host_name(const std::string& host) {
@@ -137,6 +147,9 @@ bool ManagerServer::Impl::authorised(const httplib::Request& req, httplib::Respo
       return false;
     }
   }
+  // The web pages are public files (tools/manager/web); everything they do goes through the API,
+  // which needs the token.
+  if (req.path.rfind("/api/", 0) != 0 && req.path != "/api" && (req.method == "GET" || req.method == "HEAD")) return true;
   // No CORS: a page from another site may not drive the robot, whatever it knows. Same-origin
   // requests (the Manager's own pages) send no Origin or the server's own.
   if (req.has_header("Origin")) {
@@ -159,14 +172,19 @@ void ManagerServer::Impl::post(const std::string& pattern, httplib::Server::Hand
                                                           const httplib::ContentReader& read) {
     httplib::Request with_body = req;  // `matches` still points into req.path, which outlives the call
     if (req.has_header("Content-Length") || req.has_header("Transfer-Encoding")) {
-      if (req.get_header_value<std::uint64_t>("Content-Length") > options.max_body) return fail(res, 413, "the body is over the limit");
+      // An over-long body is read to its end (up to 4 times the limit) and dropped before the
+      // 413: a client still sending when the socket closed would see a reset, not the answer.
+      const std::uint64_t length = req.get_header_value<std::uint64_t>("Content-Length");
+      const bool too_long = length > options.max_body;
+      std::uint64_t got = 0;
       bool over = false;
       const bool read_all = read([&](const char* data, std::size_t n) {
-        with_body.body.append(data, n);
-        over = with_body.body.size() > options.max_body;
-        return !over;
+        got += n;
+        if (!too_long) with_body.body.append(data, n);
+        over = got > options.max_body;
+        return !over || (too_long && got <= 4 * static_cast<std::uint64_t>(options.max_body));
       });
-      if (over) return fail(res, 413, "the body is over the limit");
+      if (too_long || over) return fail(res, 413, "the body is over the limit");
       if (!read_all) return fail(res, 400, "the body could not be read");
     }
     handler(with_body, res);

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "tools/manager/access.hpp"
@@ -19,6 +20,7 @@ class ManagerChannel;
 namespace activa::manager {
 
 class BehaviorStore;
+class Debugger;
 class FrameTap;
 class SimPanel;
 
@@ -28,6 +30,7 @@ struct ServerParts {
   BehaviorStore* behaviors = nullptr;
   FrameTap* frames = nullptr;
   SimPanel* sim = nullptr;  // sim backend only
+  Debugger* debugger = nullptr;  // breakpoints, pause and step (docs/manager-api.md)
   std::function<std::uint64_t()> behaviors_generation;  // any thread: reloads applied so far
   std::string backend = "sim";
 };
@@ -42,6 +45,10 @@ struct ServerOptions {
   int keep_alive_s = 5;         // an idle kept-alive connection is closed after this
   std::size_t max_body = 1 << 20;
   int frame_wait_ms = 1000;  // how long a camera request waits for a fresh frame
+  // The built web pages: unset, the build folder's web/ (default_web_root()); empty: none.
+  // (An optional, not a call in the initializer: GCC 12 warns about such aggregates.)
+  std::optional<std::string> web_root;
+  static std::string default_web_root();
 };
 
 class ManagerServer {
