@@ -22,6 +22,22 @@ std::vector<std::string> folders_of(const std::vector<std::string>& paths) {
   return dirs;
 }
 
+// `texts` in place of the files read from disk with the same path (however it is spelled), or
+// added after them.
+void put_in_place(std::vector<SourceFile>& files, const std::vector<SourceFile>& texts) {
+  auto same = [](const std::string& a, const std::string& b) {
+    std::error_code ec1, ec2;
+    return fs::weakly_canonical(a, ec1) == fs::weakly_canonical(b, ec2) && !ec1 && !ec2;
+  };
+  for (const auto& t : texts) {
+    auto it = std::find_if(files.begin(), files.end(), [&](const SourceFile& f) { return same(f.path, t.path); });
+    if (it != files.end())
+      it->text = t.text;
+    else
+      files.push_back(t);
+  }
+}
+
 // What the behaviour files may activate besides each other: the engine's C++ components.
 Catalogue native_components(const Engine& engine) {
   Catalogue c;
@@ -48,23 +64,26 @@ FsmComponent* BehaviorLibrary::find(const std::string& component) const {
   return it == components_.end() ? nullptr : it->second;
 }
 
-Diagnostics BehaviorLibrary::stage(bool initial) {
+Diagnostics BehaviorLibrary::check_with(const std::vector<SourceFile>& texts) { return stage(false, &texts); }
+
+Diagnostics BehaviorLibrary::stage(bool initial, const std::vector<SourceFile>* texts) {
   std::lock_guard<std::mutex> one_at_a_time(reload_mutex_);
   try {
-    return stage_checked(initial);
+    return stage_checked(initial, texts);
   } catch (const std::exception& e) {  // a bug, never a file's fault: report it, keep what runs
     const std::string where = paths_.empty() ? std::string("behaviours") : paths_.front();
     return {error_at({where, 0, 0}, std::string("internal error while loading behaviours: ") + e.what())};
   }
 }
 
-Diagnostics BehaviorLibrary::stage_checked(bool initial) {
+Diagnostics BehaviorLibrary::stage_checked(bool initial, const std::vector<SourceFile>* texts) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     retired_.clear();  // programs swapped out earlier: their Lua states close here, off the loop
   }
   Diagnostics diags;
-  const std::vector<SourceFile> files = read_behavior_files(paths_, diags);
+  std::vector<SourceFile> files = read_behavior_files(paths_, diags);
+  if (texts) put_in_place(files, *texts);
   std::map<std::string, std::size_t> content;
   for (const auto& f : files) content[f.path] = std::hash<std::string>{}(f.text);
   if (!initial && content == content_) return diags;  // saved without a change
@@ -88,7 +107,7 @@ Diagnostics BehaviorLibrary::stage_checked(bool initial) {
                                                  "' any more, but it is in the running engine and cannot be "
                                                  "removed from it: restore its file (or restart)"));
   sort_diagnostics(diags);
-  if (has_errors(diags)) return diags;  // the running version stays
+  if (texts || has_errors(diags)) return diags;  // a dry run, or the running version stays
 
   auto staged = std::make_unique<Staged>();
   for (auto& p : set.programs) FsmComponent probe(p);  // declaring its ports must not throw at apply

@@ -37,6 +37,10 @@ class BehaviorLibrary {
   // Reads the files again. If they changed and the set checks, stages it for apply_pending()
   // and returns the warnings; otherwise returns the diagnostics and keeps what runs. Any thread.
   Diagnostics reload();
+  // Checks the files as reload() would, with `texts` in place of what is on disk (or added, for
+  // a path not there yet), through the same parse and compile caches -- so a reload of the same
+  // texts afterwards is cheap. Stages nothing, changes nothing that runs. Any thread.
+  Diagnostics check_with(const std::vector<SourceFile>& texts);
 
   // On the control loop, between cycles: swaps in a staged set. True if one was applied.
   bool apply_pending();
@@ -66,8 +70,8 @@ class BehaviorLibrary {
     std::vector<std::shared_ptr<FsmProgram>> programs;  // for every file
     std::map<std::string, std::size_t> content;         // path -> hash of what was checked
   };
-  Diagnostics stage(bool initial);
-  Diagnostics stage_checked(bool initial);
+  Diagnostics stage(bool initial, const std::vector<SourceFile>* texts = nullptr);
+  Diagnostics stage_checked(bool initial, const std::vector<SourceFile>* texts);
   bool apply(Staged& s);
   std::set<std::string> wait_for_saves(int timeout_ms, int debounce_ms, int missing_grace_ms);
 

@@ -2,6 +2,7 @@
 // `activa check` checks the folder; a clean file is saved atomically and applied through the
 // hot-reload path with the running states kept; a broken one is refused with its
 // file:line:col and the robot plays on with what it had.
+#include <algorithm>
 #include <filesystem>
 
 #include "engine/language/behavior_check.hpp"
@@ -25,8 +26,13 @@ TEST(ManagerFiles, ListAndRead) {
   const json list = m.get("/api/v1/behaviors");
   std::vector<std::string> names;
   for (const auto& f : list["files"]) names.push_back(f["name"]);
-  EXPECT_EQ(names, (std::vector<std::string>{"face_ball.yaml", "follow_ball.yaml", "player.yaml", "search_ball.yaml",
-                                             "search_net.yaml"}));
+  // Every .yaml of the folder, sorted, and nothing else (not the .versions folder).
+  std::vector<std::string> in_folder;
+  for (const auto& e : std::filesystem::directory_iterator(m.behaviors))
+    if (e.path().extension() == ".yaml") in_folder.push_back(e.path().filename().string());
+  std::sort(in_folder.begin(), in_folder.end());
+  ASSERT_GE(in_folder.size(), 5u);
+  EXPECT_EQ(names, in_folder);
   const manager::Answer a = m.client().get("/api/v1/behaviors/player.yaml");
   EXPECT_EQ(a.status, 200);
   EXPECT_EQ(a.body, m.read_behavior("player.yaml"));

@@ -55,8 +55,8 @@ const char* to_string(WriteResult::Status s) {
   return "?";
 }
 
-BehaviorStore::BehaviorStore(std::string folder, Catalogue catalogue, std::function<Diagnostics()> reload)
-    : catalogue_(std::move(catalogue)), reload_(std::move(reload)) {
+BehaviorStore::BehaviorStore(std::string folder, Catalogue catalogue, std::function<Diagnostics()> reload, Check check)
+    : catalogue_(std::move(catalogue)), reload_(std::move(reload)), check_(std::move(check)) {
   std::error_code ec;
   folder_ = fs::canonical(folder, ec);
   if (ec) folder_ = fs::absolute(folder);
@@ -124,6 +124,13 @@ std::vector<std::string> BehaviorStore::versions(const std::string& name) const 
   return out;
 }
 
+void BehaviorStore::in_folder(Diagnostic& d) const {
+  std::error_code ec;
+  const fs::path p(d.where.file);
+  if (!p.has_parent_path()) return;
+  if (fs::weakly_canonical(p.parent_path(), ec) == folder_ && !ec) d.where.file = p.filename().string();
+}
+
 WriteResult BehaviorStore::write(const std::vector<FileUpload>& files) {
   std::lock_guard<std::mutex> lock(mutex_);
   return save(files, true);
@@ -174,23 +181,25 @@ bool BehaviorStore::checked(const std::vector<FileUpload>& files, std::vector<fs
     }
     paths.push_back(*p);
   }
-  // The folder as the library will read it, with the new texts in place: the same set check
-  // as `activa check` and the reload.
-  Diagnostics read_diags;
-  std::vector<SourceFile> set = read_behavior_files({folder_.string()}, read_diags);
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    auto it = std::find_if(set.begin(), set.end(), [&](const SourceFile& s) { return fs::path(s.path) == paths[i]; });
-    if (it != set.end())
-      it->text = files[i].text;
-    else
-      set.push_back({paths[i].string(), files[i].text});
+  // The folder as the library will read it, with the new texts in place: the reload's own
+  // check, through its caches (or, without a library, the set check of `activa check`).
+  std::vector<SourceFile> texts;
+  for (std::size_t i = 0; i < files.size(); ++i) texts.push_back({paths[i].string(), files[i].text});
+  if (check_) {
+    r.diagnostics = check_(texts);
+  } else {
+    std::vector<SourceFile> set = read_behavior_files({folder_.string()}, r.diagnostics);
+    for (const auto& t : texts) {
+      auto it = std::find_if(set.begin(), set.end(), [&](const SourceFile& s) { return fs::path(s.path) == t.path; });
+      if (it != set.end())
+        it->text = t.text;
+      else
+        set.push_back(t);
+    }
+    const CheckedSet result = check_behaviors(set, catalogue_);
+    r.diagnostics.insert(r.diagnostics.end(), result.diagnostics.begin(), result.diagnostics.end());
   }
-  const CheckedSet result = check_behaviors(set, catalogue_);
-  r.diagnostics = read_diags;
-  r.diagnostics.insert(r.diagnostics.end(), result.diagnostics.begin(), result.diagnostics.end());
-  const std::string prefix = folder_.string() + "/";
-  for (auto& d : r.diagnostics)
-    if (d.where.file.rfind(prefix, 0) == 0) d.where.file = d.where.file.substr(prefix.size());
+  for (auto& d : r.diagnostics) in_folder(d);
   sort_diagnostics(r.diagnostics);
   if (has_errors(r.diagnostics)) {
     r.status = WriteResult::Status::Rejected;
@@ -203,7 +212,6 @@ WriteResult BehaviorStore::save(const std::vector<FileUpload>& files, bool keep_
   WriteResult r;
   std::vector<fs::path> paths;
   if (!checked(files, paths, r)) return r;
-  const std::string prefix = folder_.string() + "/";
   std::error_code ec;
   for (std::size_t i = 0; i < files.size(); ++i) {
     const auto old = slurp(paths[i]);
@@ -236,8 +244,7 @@ WriteResult BehaviorStore::save(const std::vector<FileUpload>& files, bool keep_
   r.status = WriteResult::Status::Saved;
   if (reload_) {
     Diagnostics staged = reload_();
-    for (auto& d : staged)
-      if (d.where.file.rfind(prefix, 0) == 0) d.where.file = d.where.file.substr(prefix.size());
+    for (auto& d : staged) in_folder(d);
     r.staged = !has_errors(staged);
     // The set was just checked; a reload differing from it means another edit came in between.
     for (auto& d : staged)

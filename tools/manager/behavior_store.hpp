@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "engine/files/diagnostic.hpp"
+#include "engine/language/behavior_check.hpp"
 #include "engine/language/catalogue.hpp"
 
 namespace activa::manager {
@@ -42,8 +43,11 @@ struct WriteResult {
 class BehaviorStore {
  public:
   // `reload` stages the folder's files for the loop (BehaviorLibrary::reload) and returns its
-  // diagnostics; `catalogue` holds the engine's C++ components.
-  BehaviorStore(std::string folder, Catalogue catalogue, std::function<Diagnostics()> reload);
+  // diagnostics; `check` checks them with some texts in place (BehaviorLibrary::check_with:
+  // the reload's own rules and caches); without it, a write is checked as `activa check` would,
+  // against `catalogue`, the engine's C++ components.
+  using Check = std::function<Diagnostics(const std::vector<SourceFile>&)>;
+  BehaviorStore(std::string folder, Catalogue catalogue, std::function<Diagnostics()> reload, Check check = {});
 
   const std::filesystem::path& folder() const { return folder_; }
   // A name inside the folder, or nullopt and why not.
@@ -67,10 +71,12 @@ class BehaviorStore {
   bool checked(const std::vector<FileUpload>& files, std::vector<std::filesystem::path>& paths, WriteResult& r) const;
   std::filesystem::path versions_dir() const { return folder_ / ".versions"; }
   std::vector<std::filesystem::path> version_files(const std::string& name) const;
+  void in_folder(Diagnostic& d) const;  // a file of the folder named as the client names it
 
   std::filesystem::path folder_;
   Catalogue catalogue_;
   std::function<Diagnostics()> reload_;
+  Check check_;
   mutable std::mutex mutex_;  // one write at a time
 };
 

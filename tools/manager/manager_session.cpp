@@ -87,7 +87,9 @@ bool ManagerSession::start(std::string& error, std::string& note) {
     BehaviorLibrary* lib = host_.library;
     generation_ = lib->generation();
     if (const std::string folder = folder_of(*lib); !folder.empty())
-      store_ = std::make_unique<BehaviorStore>(folder, lib->native_catalogue(), [lib] { return lib->reload(); });
+      store_ = std::make_unique<BehaviorStore>(
+          folder, lib->native_catalogue(), [lib] { return lib->reload(); },
+          [lib](const std::vector<SourceFile>& texts) { return lib->check_with(texts); });
   }
   if (host_.robot) {
     frames_ = std::make_unique<FrameTap>();
