@@ -61,37 +61,33 @@ std::size_t ManagerChannel::apply(Engine& engine) {
 void ManagerChannel::apply_one(Engine& engine, const ManagerCommand& c) {
   // The server checked the names against the published shape; a reload in between may have
   // removed one, so they are checked again here and a failure is told as an event.
-  const double t = nanos_to_seconds(engine.clock().now());
-  auto fail = [&](const std::string& why) {
-    event("command_failed", "{\"id\":" + std::to_string(c.id) + ",\"message\":" + quoted(why) + "}", t);
-  };
+  std::string why;
   try {
-    apply_checked(engine, c);
+    why = apply_checked(engine, c);
   } catch (const std::exception& e) {  // an engine limit the server did not know: refused, play goes on
-    fail(e.what());
+    why = e.what();
   }
+  if (!why.empty())
+    event("command_failed", "{\"id\":" + std::to_string(c.id) + ",\"message\":" + quoted(why) + "}",
+          nanos_to_seconds(engine.clock().now()));
 }
 
-void ManagerChannel::apply_checked(Engine& engine, const ManagerCommand& c) {
-  const double t = nanos_to_seconds(engine.clock().now());
-  auto fail = [&](const std::string& why) {
-    event("command_failed", "{\"id\":" + std::to_string(c.id) + ",\"message\":" + quoted(why) + "}", t);
-  };
+std::string ManagerChannel::apply_checked(Engine& engine, const ManagerCommand& c) {
   using K = ManagerCommand::Kind;
   if (c.kind == K::Host) {
     if (c.host) c.host();
-    return;
+    return {};
   }
   if (c.kind == K::ResetStats && c.component.empty()) {
     engine.reset_stats();
-    return;
+    return {};
   }
   Component* comp = engine.find(c.component);
-  if (!comp) return fail("no component named '" + c.component + "'");
+  if (!comp) return "no component named '" + c.component + "'";
   int input = -1;
   if ((c.kind == K::Override || c.kind == K::Release) && !c.input.empty()) {
     input = comp->input_index(c.input);
-    if (input < 0) return fail(c.component + " has no input '" + c.input + "'");
+    if (input < 0) return c.component + " has no input '" + c.input + "'";
   }
   switch (c.kind) {
     case K::Activate:
@@ -101,7 +97,7 @@ void ManagerChannel::apply_checked(Engine& engine, const ManagerCommand& c) {
       engine.manager_release(*comp);
       break;
     case K::Override:
-      if (input < 0) return fail("no input given");
+      if (input < 0) return "no input given";
       engine.override_input(*comp, input, c.value);
       break;
     case K::Release:
@@ -118,11 +114,12 @@ void ManagerChannel::apply_checked(Engine& engine, const ManagerCommand& c) {
       engine.reset_stats(*comp);
       break;
     case K::Force:
-      if (!comp->force_state(c.input)) return fail(c.component + " is not an active state machine with a state '" + c.input + "'");
+      if (!comp->force_state(c.input)) return c.component + " is not an active state machine with a state '" + c.input + "'";
       break;
     case K::Host:
       break;
   }
+  return {};
 }
 
 void ManagerChannel::publish(const Engine& engine) {

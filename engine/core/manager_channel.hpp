@@ -67,7 +67,7 @@ class ManagerChannel {
 
  private:
   void apply_one(Engine& engine, const ManagerCommand& c);
-  void apply_checked(Engine& engine, const ManagerCommand& c);
+  std::string apply_checked(Engine& engine, const ManagerCommand& c);  // why it failed, empty if it did not
   void store(ManagerEvent e);  // under events_mutex_
 
   mutable std::mutex queue_mutex_;
