@@ -70,7 +70,7 @@ target_link_libraries(activa_all INTERFACE
   activa_language activa_platform activa_vision
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,activa_primitives>"
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,activa_examples>"
-  activa_runner)
+  activa_runner activa_check)
 
 add_subdirectory(tools)
 

@@ -19,9 +19,8 @@ const std::string kLab = std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/ca
 const std::string kFrames = std::string(ACTIVA_SOURCE_DIR) + "/../shared/datasets/nao-2009/frames/";
 
 ColourCalibration calibration(const std::string& path) {
-  Diagnostics d;
-  auto c = load_calibration_file(path, d);
-  return c ? *c : ColourCalibration{};
+  auto c = load_calibration_file(path);
+  return c ? *c.value : ColourCalibration{};
 }
 
 // A 640x480 sim-like frame: sky, carpet from row 150, a line, a goal, a ball, noise.
@@ -79,10 +78,9 @@ BENCHMARK(BM_BallDetection_640x480)
     ->Unit(benchmark::kMicrosecond);
 
 void BM_RealFrame_640x240(benchmark::State& st) {
-  std::string err;
-  const auto img = platform::read_frame_file(kFrames + "bh2009_img000.yuyv", 640, 240, err);
+  const auto img = platform::read_frame_file(kFrames + "bh2009_img000.yuyv", 640, 240);
   if (!img || !std::filesystem::exists(kLab)) {
-    st.SkipWithError(("needs ../shared/datasets/nao-2009 and calibration/nao2009_lab.yaml: " + err).c_str());
+    st.SkipWithError(("needs ../shared/datasets/nao-2009 and calibration/nao2009_lab.yaml: " + img.message()).c_str());
     return;
   }
   Vision v;
@@ -105,13 +103,12 @@ void BM_CalibrateFromAnnotations_Dev(benchmark::State& st) {
     return;
   }
   for (auto _ : st) {
-    Diagnostics d;
-    auto rep = calibrate_from_annotations(ann, "", d);
+    auto rep = calibrate_from_annotations(ann, "");
     if (!rep) {
       st.SkipWithError("calibration failed");
       return;
     }
-    benchmark::DoNotOptimize(rep->table.contested_total);
+    benchmark::DoNotOptimize(rep.value->table.contested_total);
   }
 }
 BENCHMARK(BM_CalibrateFromAnnotations_Dev)->Unit(benchmark::kMillisecond);

@@ -54,13 +54,12 @@ void BM_Replay_Calibrate_Dev(benchmark::State& st) {
     return;
   }
   for (auto _ : st) {
-    perception::Diagnostics d;
-    auto rep = perception::calibrate_from_annotations(kCal + "/nao2009_lab.annotations.yaml", "", d);
+    auto rep = perception::calibrate_from_annotations(kCal + "/nao2009_lab.annotations.yaml", "");
     if (!rep) {
       st.SkipWithError("calibration failed");
       return;
     }
-    benchmark::DoNotOptimize(perception::format_calibration_file(*rep).size());
+    benchmark::DoNotOptimize(perception::format_calibration_file(*rep.value).size());
   }
 }
 BENCHMARK(BM_Replay_Calibrate_Dev)->Unit(benchmark::kMillisecond);

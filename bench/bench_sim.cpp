@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "platform/config.hpp"
+#include "platform/sim/sim_params.hpp"
 #include "platform/sim/simulator.hpp"
 
 namespace {

@@ -4,7 +4,7 @@
 
 #include <Eigen/Geometry>
 
-#include "platform/config.hpp"
+#include "platform/robot_config.hpp"
 #include "platform/robot.hpp"
 
 namespace activa::platform {

@@ -1,18 +1,15 @@
 #include "platform/movement_file.hpp"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <fstream>
 #include <iomanip>
-#include <numbers>
 #include <set>
 #include <sstream>
 
+#include "engine/files/user_file.hpp"
+#include "engine/files/yaml_reader.hpp"
+#include "platform/angles.hpp"
+
 namespace activa::platform {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct Token {
   std::string text;
@@ -37,12 +34,11 @@ std::vector<Token> split(const std::string& s) {
   return out;
 }
 
-bool to_number(const std::string& s, double& v) {
-  const char* b = s.c_str();
-  char* e = nullptr;
-  errno = 0;
-  v = std::strtod(b, &e);
-  return e != b && *e == '\0' && errno == 0 && std::isfinite(v);
+// Numbers as the YAML layer reads them; on failure `hint` says why, for the message.
+bool to_number(const std::string& s, double& v, std::string& hint) {
+  const NumberProblem p = read_number(s, v);
+  hint = number_hint(p);
+  return p == NumberProblem::None;
 }
 
 std::string fmt(double v) {
@@ -53,9 +49,11 @@ std::string fmt(double v) {
 
 }  // namespace
 
-MovementParse parse_movement(const std::string& text, const std::string& file, const JointLookup& lookup) {
-  MovementParse out;
-  auto error = [&](int line, int col, const std::string& msg) { out.errors.push_back(format_error(file, line, col, msg)); };
+Result<JointSequence> parse_movement(const std::string& text, const std::string& file, const JointLookup& lookup) {
+  Result<JointSequence> out;
+  out.diagnostics = check_user_text(text, file);
+  if (!out.diagnostics.empty()) return out;
+  auto error = [&](int line, int col, const std::string& msg) { out.diagnostics.push_back(error_at({file, line, col}, msg)); };
 
   std::vector<Line> lines;
   {
@@ -108,7 +106,7 @@ MovementParse parse_movement(const std::string& text, const std::string& file, c
     }
     return out;
   }
-  if (!out.errors.empty()) return out;  // unknown joints: the limits below would be meaningless
+  if (!out.diagnostics.empty()) return out;  // unknown joints: the limits below would be meaningless
 
   seq.angles.resize(n);
   seq.times.resize(n);
@@ -116,17 +114,18 @@ MovementParse parse_movement(const std::string& text, const std::string& file, c
     const Line& al = lines[2 + j];
     for (const Token& t : al.tokens) {
       double v = 0;
-      if (!to_number(t.text, v)) {
-        error(al.number, t.col, "expected an angle in degrees, found '" + t.text + "'");
+      std::string hint;
+      if (!to_number(t.text, v, hint)) {
+        error(al.number, t.col, "expected an angle in degrees, found '" + t.text + "'" + hint);
         continue;
       }
-      const double rad = v * kDeg;
+      const double rad = radians(v);
       const JointRange& r = ranges[j];
       // A small tolerance: files are written in rounded degrees.
       if (rad < r.min - 1e-6 || rad > r.max + 1e-6) {
         error(al.number, t.col,
-              "angle " + t.text + " deg of " + seq.joints[j] + " is outside its range [" + fmt(r.min / kDeg) + ", " +
-                  fmt(r.max / kDeg) + "] deg");
+              "angle " + t.text + " deg of " + seq.joints[j] + " is outside its range [" + fmt(degrees(r.min)) + ", " +
+                  fmt(degrees(r.max)) + "] deg");
       }
       seq.angles[j].push_back(rad);
     }
@@ -135,8 +134,9 @@ MovementParse parse_movement(const std::string& text, const std::string& file, c
     bool first = true;
     for (const Token& t : tl.tokens) {
       double v = 0;
-      if (!to_number(t.text, v)) {
-        error(tl.number, t.col, "expected a time in seconds, found '" + t.text + "'");
+      std::string hint;
+      if (!to_number(t.text, v, hint)) {
+        error(tl.number, t.col, "expected a time in seconds, found '" + t.text + "'" + hint);
         continue;
       }
       if (first && v <= 0.0) {
@@ -148,18 +148,18 @@ MovementParse parse_movement(const std::string& text, const std::string& file, c
       prev = v;
       seq.times[j].push_back(v);
     }
-    if (seq.angles[j].size() != seq.times[j].size() && out.errors.empty()) {
+    if (seq.angles[j].size() != seq.times[j].size() && out.diagnostics.empty()) {
       error(tl.number, 1,
             seq.joints[j] + " has " + std::to_string(seq.angles[j].size()) + " angles (line " +
                 std::to_string(al.number) + ") but " + std::to_string(seq.times[j].size()) + " times");
     }
-    if (al.tokens.empty() && out.errors.empty()) error(al.number, 1, "no angles for " + seq.joints[j]);
+    if (al.tokens.empty() && out.diagnostics.empty()) error(al.number, 1, "no angles for " + seq.joints[j]);
   }
-  if (out.errors.empty()) out.sequence = std::move(seq);
+  if (out.diagnostics.empty()) out.value = std::move(seq);
   return out;
 }
 
-MovementParse parse_movement(const std::string& text, const std::string& file, const JointTable& joints) {
+Result<JointSequence> parse_movement(const std::string& text, const std::string& file, const JointTable& joints) {
   return parse_movement(text, file, JointLookup([&](const std::string& j, JointRange& r) {
                           auto it = joints.find(j);
                           if (it == joints.end()) return false;
@@ -168,7 +168,7 @@ MovementParse parse_movement(const std::string& text, const std::string& file, c
                         }));
 }
 
-MovementParse parse_movement(const std::string& text, const std::string& file, const Robot& robot) {
+Result<JointSequence> parse_movement(const std::string& text, const std::string& file, const Robot& robot) {
   return parse_movement(text, file, JointLookup([&](const std::string& j, JointRange& r) {
                           if (!robot.has_joint(j)) return false;
                           r = robot.joint_range(j);
@@ -176,27 +176,12 @@ MovementParse parse_movement(const std::string& text, const std::string& file, c
                         }));
 }
 
-namespace {
-bool read_file(const std::string& path, std::string& text) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  text = ss.str();
-  return true;
-}
-}  // namespace
-
-MovementParse load_movement(const std::string& path, const JointTable& joints) {
-  std::string text;
-  if (!read_file(path, text)) return MovementParse{std::nullopt, {format_error(path, 1, 1, "cannot open file")}};
-  return parse_movement(text, path, joints);
+Result<JointSequence> load_movement(const std::string& path, const JointTable& joints) {
+  return load_user_file(path, [&](const std::string& text, const std::string& file) { return parse_movement(text, file, joints); });
 }
 
-MovementParse load_movement(const std::string& path, const Robot& robot) {
-  std::string text;
-  if (!read_file(path, text)) return MovementParse{std::nullopt, {format_error(path, 1, 1, "cannot open file")}};
-  return parse_movement(text, path, robot);
+Result<JointSequence> load_movement(const std::string& path, const Robot& robot) {
+  return load_user_file(path, [&](const std::string& text, const std::string& file) { return parse_movement(text, file, robot); });
 }
 
 std::string format_movement(const JointSequence& seq) {
@@ -205,7 +190,7 @@ std::string format_movement(const JointSequence& seq) {
   for (std::size_t j = 0; j < seq.joints.size(); ++j) o << (j ? " " : "") << seq.joints[j];
   o << "\n" << std::fixed;
   for (const auto& a : seq.angles) {
-    for (std::size_t k = 0; k < a.size(); ++k) o << (k ? " " : "") << std::setprecision(1) << a[k] / kDeg;
+    for (std::size_t k = 0; k < a.size(); ++k) o << (k ? " " : "") << std::setprecision(1) << degrees(a[k]);
     o << "\n";
   }
   for (const auto& t : seq.times) {

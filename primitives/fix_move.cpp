@@ -97,8 +97,9 @@ struct FixMove : Component {
     const auto& choices = inputs()[static_cast<std::size_t>(input_index("movement"))].choices;
     const std::string& name = choices[static_cast<std::size_t>(movement.get())];
     MotionLibrary* lib = ctx.find<MotionLibrary>();
-    MotionLibrary::Loaded m = (lib ? *lib : own_).load(name, robot);
-    sequence_ = m.sequence;
+    MotionLibrary& library = lib ? *lib : own_;
+    const auto m = library.load(name, robot);
+    sequence_ = m.ok() ? *m.value : library.last_good(name);  // a refused edit: the last good version plays
     if (!sequence_) {
       phase.set(Phase::Failed);
     } else {
@@ -118,7 +119,11 @@ struct FixMove : Component {
       }
     }
     // Reported once everything is set up: the engine counts and shows it, FixMove carries on.
-    if (!m.errors.empty()) throw std::runtime_error(join(m.errors));
+    if (!m.diagnostics.empty()) {
+      std::string text = to_text(m.diagnostics);
+      text.pop_back();  // the engine's error line ends itself
+      throw std::runtime_error(text);
+    }
   }
 
   void play(platform::Robot& robot) {
@@ -126,12 +131,6 @@ struct FixMove : Component {
     id_ = robot.movement().id;
     progress.set(0);
     phase.set(Phase::Playing);
-  }
-
-  static std::string join(const std::vector<std::string>& lines) {
-    std::string s;
-    for (const auto& l : lines) s += (s.empty() ? "" : "\n") + l;
-    return s;
   }
 
   MotionLibrary own_;

@@ -14,6 +14,7 @@
 #include "engine/core/engine.hpp"
 #include "engine/core/registry.hpp"
 #include "platform/gamecontroller/robot_link.hpp"
+#include "platform/angles.hpp"
 
 namespace activa::primitives {
 
@@ -116,7 +117,7 @@ struct GameState : Component {
     }
     if (looking && perception_[4] != 0)
       pose_ = {static_cast<float>(perception_[5] * 1000), static_cast<float>(perception_[6] * 1000),
-               static_cast<float>(perception_[7] * M_PI / 180)};
+               static_cast<float>(platform::radians(perception_[7]))};
     gc::RobotReport r;
     r.fallen = inertial_.active() && inertial_[0] != 0;
     r.pose = pose_;

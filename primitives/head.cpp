@@ -12,10 +12,10 @@
 // head is within 1 degree of both (after clamping to the joint limits).
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "engine/core/component.hpp"
 #include "engine/core/registry.hpp"
+#include "platform/angles.hpp"
 #include "platform/robot.hpp"
 
 namespace activa::primitives {
@@ -52,15 +52,15 @@ struct Head : Component {
     if (mode != last_mode_) yaw_pid_ = pitch_pid_ = {};  // a PID's memory means nothing across modes
     last_mode_ = mode;
     if (mode == HeadMode::Position) {
-      const double yaw = std::clamp(pan_target * kRad, h.yaw_range.min, h.yaw_range.max);
-      const double pitch = std::clamp(tilt_target * kRad, h.pitch_range.min, h.pitch_range.max);
+      const double yaw = std::clamp(platform::radians(pan_target), h.yaw_range.min, h.yaw_range.max);
+      const double pitch = std::clamp(platform::radians(tilt_target), h.pitch_range.min, h.pitch_range.max);
       robot.set_head_target(yaw, pitch);
       report(h, std::abs(h.yaw - yaw) < kTolerance && std::abs(h.pitch - pitch) < kTolerance);
       return;
     }
     const double period = nanos_to_seconds(this->period());
     const double dt = ctx.dt() > 0 ? ctx.dt() : period;
-    const double speed = max_speed * kRad;
+    const double speed = platform::radians(max_speed);
     const double yaw = axis(yaw_pid_, pan, -1.0, h.yaw, h.yaw_range, dt, speed, period);
     const double pitch = axis(pitch_pid_, tilt, +1.0, h.pitch, h.pitch_range, dt, speed, period);
     robot.set_head_target(yaw, pitch);
@@ -75,8 +75,7 @@ struct Head : Component {
   }
 
  private:
-  static constexpr double kRad = std::numbers::pi / 180.0;
-  static constexpr double kTolerance = 1.0 * kRad;
+  static constexpr double kTolerance = platform::radians(1.0);
   static constexpr double kDerivativeTau = 0.05;  // s: the image error moves in camera-frame steps
 
   struct Pid {
@@ -109,8 +108,8 @@ struct Head : Component {
   static constexpr double kMaxIntegral = 2.0;
 
   void report(const platform::HeadState& h, bool reached) {
-    pan_deg.set(h.yaw / kRad);
-    tilt_deg.set(h.pitch / kRad);
+    pan_deg.set(h.yaw / platform::kRadiansPerDegree);
+    tilt_deg.set(h.pitch / platform::kRadiansPerDegree);
     at_target.set(reached);
   }
 

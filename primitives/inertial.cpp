@@ -4,6 +4,7 @@
 
 #include "engine/core/component.hpp"
 #include "engine/core/registry.hpp"
+#include "platform/angles.hpp"
 #include "platform/robot.hpp"
 
 namespace activa {
@@ -18,7 +19,7 @@ struct Inertial : Component {
   NumberOut roll = number_out("torso_roll_deg");
 
   void step(const Context& ctx) override {
-    const Eigen::Vector2d a = ctx.get<platform::Robot>().torso_angles() * (180.0 / M_PI);
+    const Eigen::Vector2d a = ctx.get<platform::Robot>().torso_angles() * platform::kDegreesPerRadian;
     roll.set(a.x());
     pitch.set(a.y());
     fallen.set(std::abs(a.y()) > fallen_deg || std::abs(a.x()) > fallen_deg);

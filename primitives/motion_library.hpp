@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/files/result.hpp"
 #include "platform/robot.hpp"
 
 namespace activa::primitives {
@@ -19,18 +20,18 @@ class MotionLibrary {
   const std::string& dir() const { return dir_; }
   std::string path(const std::string& name) const { return dir_ + "/" + name + ".mov"; }
 
-  struct Loaded {
-    std::shared_ptr<const platform::JointSequence> sequence;  // null if no good version was ever read
-    std::vector<std::string> errors;                          // "file:line:col: error: ..." of a refused file
-  };
-  // Reads <dir>/<name>.mov and parses it against the robot's joints. An edit that does not
-  // parse is refused: the errors come back with the last good version, which stays.
-  Loaded load(const std::string& name, const platform::Robot& robot);
+  using Sequence = std::shared_ptr<const platform::JointSequence>;
+  // Reads <dir>/<name>.mov and parses it against the robot's joints (text unchanged since the
+  // last good read is not parsed again). A file that cannot be read or does not parse is refused
+  // with its errors (file:line:col); the last good version stays (last_good).
+  Result<Sequence> load(const std::string& name, const platform::Robot& robot);
+  // The last version of `name` that loaded; null if none ever did.
+  Sequence last_good(const std::string& name) const;
 
  private:
   struct Entry {
     std::string text;
-    std::shared_ptr<const platform::JointSequence> sequence;
+    Sequence sequence;
   };
   std::string dir_;
   std::map<std::string, Entry> good_;

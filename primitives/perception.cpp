@@ -8,7 +8,9 @@
 
 #include "engine/core/component.hpp"
 #include "engine/core/registry.hpp"
-#include "platform/config.hpp"
+#include "platform/angles.hpp"
+#include "platform/field_config.hpp"
+#include "platform/paths.hpp"
 #include "platform/robot.hpp"
 #include "primitives/vision/geometry.hpp"
 #include "primitives/perception_observer.hpp"
@@ -21,7 +23,6 @@ enum class CameraChoice { Bottom, Top };
 enum class StimulusChoice { Ball, Goals, AnyBall, Everything };
 
 namespace {
-constexpr double kDeg = 180.0 / M_PI;
 }
 
 std::string default_calibration_path() { return ACTIVA_PERCEPTION_CALIBRATION_DIR "/sim.yaml"; }
@@ -66,12 +67,7 @@ class Perception : public Component {
     if (loaded_) return;
     const auto* settings = ctx.find<PerceptionSettings>();
     const std::string cal = settings && !settings->calibration.empty() ? settings->calibration : default_calibration_path();
-    Diagnostics d;
-    if (!vision_.load_calibration(cal, d)) {
-      std::string msg;
-      for (const auto& x : d) msg += x.str() + "\n";
-      throw std::runtime_error(msg);
-    }
+    if (const Diagnostics d = vision_.load_calibration(cal); has_errors(d)) throw std::runtime_error(to_text(d));
     const std::string field_path =
         settings && !settings->field.empty() ? settings->field : platform::default_field_config_path();
     auto field = platform::load_field_config(field_path);
@@ -138,7 +134,7 @@ class Perception : public Component {
       ball_ground_x.set(g->x());
       ball_ground_y.set(g->y());
       ball_distance.set(g->norm());
-      ball_bearing.set(std::atan2(g->y(), g->x()) * kDeg);
+      ball_bearing.set(platform::degrees(std::atan2(g->y(), g->x())));
     }
   }
 
@@ -161,7 +157,7 @@ class Perception : public Component {
         pose_valid.set(true);
         pose_x.set(p->pose.x);
         pose_y.set(p->pose.y);
-        pose_theta.set(p->pose.theta * kDeg);
+        pose_theta.set(platform::degrees(p->pose.theta));
         break;
       }
     }

@@ -17,6 +17,7 @@
 #include "engine/core/component.hpp"
 #include "engine/core/registry.hpp"
 #include "platform/robot.hpp"
+#include "platform/angles.hpp"
 
 namespace activa::primitives {
 
@@ -69,7 +70,7 @@ struct WalkToPose : Component {
       robot.walk(cmd_);
     est_x.set(pose_.x());
     est_y.set(pose_.y());
-    est_theta.set(pose_.z() * 180 / std::numbers::pi);
+    est_theta.set(platform::degrees(pose_.z()));
   }
 
   void on_stop(const Context& ctx) override {
@@ -85,7 +86,7 @@ struct WalkToPose : Component {
   void correct() {
     const Component& p = perception.component();
     if (p.output(pose_valid_) == 0) return;
-    const Eigen::Vector3d fix(p.output(pose_x_), p.output(pose_y_), p.output(pose_theta_) * std::numbers::pi / 180);
+    const Eigen::Vector3d fix(p.output(pose_x_), p.output(pose_y_), platform::radians(p.output(pose_theta_)));
     if (fixed_ && fix == last_fix_) return;  // the same frame's pose again (Perception keeps it until the next)
     last_fix_ = fix;
     if (!fixed_) {
@@ -107,7 +108,7 @@ struct WalkToPose : Component {
     const double c = std::cos(pose_.z()), s = std::sin(pose_.z());
     const Eigen::Vector2d to(c * to_field.x() + s * to_field.y(), -s * to_field.x() + c * to_field.y());  // robot frame
     const double d = to.norm();
-    const double final_error = wrap(heading * std::numbers::pi / 180 - pose_.z());
+    const double final_error = wrap(platform::radians(heading) - pose_.z());
     distance.set(d);
     if (arrived && (d > 2 * tolerance || std::abs(final_error) > 0.5)) arrived.set(false);
     if (!arrived && d < tolerance && std::abs(final_error) < 0.17) arrived.set(true);

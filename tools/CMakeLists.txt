@@ -15,6 +15,12 @@ target_include_directories(activa_runner PUBLIC ${ACTIVA_SOURCE_DIR})
 target_link_libraries(activa_runner PUBLIC activa_language activa_platform activa_vision activa_manager PRIVATE activa_warnings)
 target_compile_definitions(activa_runner PRIVATE ACTIVA_SOURCE_DIR="${ACTIVA_SOURCE_DIR}")
 
+# The checker of every kind of user file: `activa check` and the checker tests use it.
+file(GLOB check_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/check/*.cpp)
+add_library(activa_check STATIC ${check_srcs})
+target_include_directories(activa_check PUBLIC ${ACTIVA_SOURCE_DIR})
+target_link_libraries(activa_check PUBLIC activa_language activa_platform activa_vision PRIVATE activa_warnings)
+
 file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(activa main.cpp command.cpp ${srcs})
 target_link_libraries(activa PRIVATE activa_all activa_warnings CLI11::CLI11)

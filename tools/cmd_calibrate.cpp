@@ -16,18 +16,18 @@ namespace {
 using namespace activa::perception;
 
 void run_calibrate(const std::string& annotations, const std::string& frames, const std::string& out) {
-  Diagnostics diags;
-  const auto report = calibrate_from_annotations(annotations, frames, diags);
-  for (const auto& d : diags) std::cerr << d.str() << "\n";
-  if (!report) {
-    if (diags.empty()) std::cerr << annotations << ": error: calibration failed\n";  // never silent
+  const auto result = calibrate_from_annotations(annotations, frames);
+  std::cerr << result.message();
+  if (!result) {
+    if (result.diagnostics.empty()) std::cerr << annotations << ": error: calibration failed\n";  // never silent
     activa::tools::exit_code() = 1;
     return;
   }
-  const std::string text = format_calibration_file(*report);
+  const CalibrationReport& report = *result.value;
+  const std::string text = format_calibration_file(report);
   if (out.empty() || out == "-") {
     std::cout << text;
-    std::cerr << format_report(*report);
+    std::cerr << format_report(report);
     return;
   }
   std::ofstream f(out, std::ios::binary | std::ios::trunc);
@@ -38,7 +38,7 @@ void run_calibrate(const std::string& annotations, const std::string& frames, co
     activa::tools::exit_code() = 1;
     return;
   }
-  std::cout << format_report(*report) << "wrote " << out << "\n";
+  std::cout << format_report(report) << "wrote " << out << "\n";
 }
 
 const activa::tools::CommandRegistrar reg([](CLI::App& app) {

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "platform/angles.hpp"
 #include "primitives/vision/annotate.hpp"
 #include "primitives/vision/calibration.hpp"
 #include "primitives/vision/detections_json.hpp"
@@ -66,10 +67,9 @@ void run_perceive(const PerceiveArgs& a) {
   if (!parse_size(a.size, width, height)) return;
   // Check the calibration here for a file:line:col message before anything runs; the component
   // would also refuse it, through the engine's error report.
-  perception::Diagnostics diags;
-  if (!perception::load_calibration_file(a.calibration, diags)) {
-    for (const auto& d : diags) std::cerr << d.str() << "\n";
-    if (diags.empty()) std::cerr << a.calibration << ": error: cannot load the calibration\n";
+  if (const auto cal = perception::load_calibration_file(a.calibration); !cal) {
+    std::cerr << cal.message();
+    if (cal.diagnostics.empty()) std::cerr << a.calibration << ": error: cannot load the calibration\n";
     tools::exit_code() = 1;
     return;
   }
@@ -87,8 +87,8 @@ void run_perceive(const PerceiveArgs& a) {
   opts.frames.width = width;
   opts.frames.height = height;
   opts.frames.camera = a.camera == "bottom" ? platform::CameraId::Bottom : platform::CameraId::Top;
-  opts.frames.head_yaw = a.head_yaw_deg * M_PI / 180.0;
-  opts.frames.head_pitch = a.head_pitch_deg * M_PI / 180.0;
+  opts.frames.head_yaw = platform::radians(a.head_yaw_deg);
+  opts.frames.head_pitch = platform::radians(a.head_pitch_deg);
   opts.calibration = a.calibration;
   opts.stimulus = a.stimulus;
   std::optional<tools::ReplayRun> replay;

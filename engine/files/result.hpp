@@ -1,32 +1,32 @@
-// Diagnostics as values: a loader returns either a value or the errors a user can act on,
-// each formatted "file:line:col: error: message" (1-based), never an exception or a crash.
+// What every loader returns: the value, or the diagnostics a user can act on (never an
+// exception or a crash). A value may come with warnings; with an error it is not to be used.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <utility>
-#include <vector>
 
-namespace activa::platform {
+#include "engine/files/diagnostic.hpp"
+
+namespace activa {
 
 template <class T>
-struct Loaded {
+struct Result {
   std::optional<T> value;
-  std::vector<std::string> errors;
+  Diagnostics diagnostics;
 
-  bool ok() const { return value.has_value() && errors.empty(); }
+  bool ok() const { return value.has_value() && !has_errors(diagnostics); }
   explicit operator bool() const { return ok(); }
-  // All errors on one line each; convenient for test failure messages and CLI output.
-  std::string message() const {
-    std::string out;
-    for (const auto& e : errors) out += e + "\n";
-    return out;
-  }
+  // Every diagnostic on a line of its own, for test failure messages and the CLI.
+  std::string message() const { return to_text(diagnostics); }
+  // The value, as with std::optional (only when there is one).
+  T& operator*() { return *value; }
+  const T& operator*() const { return *value; }
+  T* operator->() { return &*value; }
+  const T* operator->() const { return &*value; }
+
+  static Result failure(Diagnostics d) { return Result{std::nullopt, std::move(d)}; }
+  static Result failure(Diagnostic d) { return Result{std::nullopt, Diagnostics{std::move(d)}}; }
 };
 
-// line and col are 1-based.
-inline std::string format_error(const std::string& file, int line, int col, const std::string& msg) {
-  return file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: " + msg;
-}
-
-}  // namespace activa::platform
+}  // namespace activa

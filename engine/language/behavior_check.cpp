@@ -2,15 +2,13 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <set>
-#include <sstream>
 
+#include "engine/files/user_file.hpp"
+#include "engine/files/yaml_reader.hpp"
 #include "engine/language/catalogue.hpp"
 #include "engine/language/internal/schema_check.hpp"
-
-#include <yaml-cpp/yaml.h>
 
 namespace activa {
 
@@ -97,24 +95,24 @@ ParsedFile parse_file(const SourceFile& f, bool schema) {
   out.path = f.path;
   out.hash = std::hash<std::string>{}(f.text);
   Diagnostics& d = out.diagnostics;
-  YAML::Node root;
-  try {
-    root = YAML::Load(f.text);
-  } catch (const YAML::Exception& e) {
-    d.push_back(error_at({f.path, e.mark.line + 1, e.mark.column + 1}, e.msg));
+  // The door and the YAML layer first: size, encoding, syntax, limits, duplicate keys.
+  Result<YAML::Node> doc = parse_yaml(f.text, f.path);
+  d = std::move(doc.diagnostics);
+  if (!doc.value) {
     out.def.file = f.path;
     return out;
   }
-  if (schema) validate_behavior_schema(root, f.text, f.path, d);
-  const std::size_t schema_count = d.size();
-  out.schema_errors = has_errors(d);
+  const std::size_t yaml_count = d.size();
+  if (schema) validate_behavior_schema(*doc.value, f.text, f.path, d);
+  const std::size_t schema_end = d.size();
+  out.schema_errors = std::any_of(d.begin() + static_cast<long>(yaml_count), d.end(), [](const Diagnostic& x) { return x.is_error(); });
   // The parser reports some structural problems the schema found, in its own words: keep the
-  // schema's, but always the duplicate keys, which a schema cannot see.
+  // schema's.
   Diagnostics parse_diags;
-  out.def = parse_behavior(root, f.text, f.path, parse_diags);
+  out.def = parse_behavior(*doc.value, f.text, f.path, parse_diags);
+  replace_key_findings(d, 0, parse_diags);
   for (auto& pd : parse_diags) {
-    const bool dup = pd.message.find("duplicate key") == std::string::npos &&
-                     std::any_of(d.begin(), d.begin() + static_cast<long>(schema_count),
+    const bool dup = std::any_of(d.begin() + static_cast<long>(yaml_count), d.begin() + static_cast<long>(schema_end),
                                  [&](const Diagnostic& x) { return x.where.line == pd.where.line; });
     if (!dup) d.push_back(std::move(pd));
   }
@@ -235,14 +233,12 @@ std::vector<SourceFile> read_behavior_files(const std::vector<std::string>& path
   }
   std::vector<SourceFile> out;
   for (const auto& f : files) {
-    std::ifstream in(f, std::ios::binary);
-    if (!in) {
-      diags.push_back(error_at({f, 0, 0}, "cannot read the file"));
+    auto text = read_user_file(f, "cannot read the file");
+    if (!text) {
+      diags.insert(diags.end(), text.diagnostics.begin(), text.diagnostics.end());
       continue;
     }
-    std::ostringstream s;
-    s << in.rdbuf();
-    out.push_back({f, s.str()});
+    out.push_back({f, std::move(*text.value)});
   }
   return out;
 }

@@ -3,11 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
-#include <set>
 #include <sstream>
 
+#include "engine/files/yaml_reader.hpp"
 #include "engine/language/limits.hpp"
 
 namespace activa {
@@ -25,10 +23,7 @@ class Parser {
       }
   }
 
-  SourceMark mark(const YAML::Node& n) const {
-    const YAML::Mark m = n.Mark();
-    return {file_, m.line + 1, m.column + 1};
-  }
+  SourceMark mark(const YAML::Node& n) const { return source_mark(n.Mark(), file_); }
 
   // Where the text of a scalar starts: block scalars (| or >) begin on the next line.
   SourceMark text_mark(const YAML::Node& n) const {
@@ -49,27 +44,20 @@ class Parser {
   void error(const YAML::Node& n, std::string msg) { d_.push_back(error_at(mark(n), std::move(msg))); }
   void error(const SourceMark& m, std::string msg) { d_.push_back(error_at(m, std::move(msg))); }
 
-  // Iterates a map, reporting duplicate keys (yaml-cpp keeps the first silently).
+  // Iterates a map; a duplicate key (reported by parse_yaml) is read once. A key that is not a
+  // name is skipped (Scalar() of a list is "": it would become a state named ''), reported in
+  // words naming the map: the finding replaces the YAML layer's general one (replace_key_findings).
   template <class F>
   void each(const YAML::Node& map, const char* what, F&& f) {
     if (!map.IsMap()) {
       if (!map.IsNull()) error(map, std::string(what) + " must be a mapping");
       return;
     }
-    std::map<std::string, int> seen;
-    for (const auto& kv : map) {
-      if (!kv.first.IsScalar()) {  // Scalar() of a list is "": it would become a state named ''
-        error(kv.first, std::string("a key in ") + what + " must be a name, not a list or a mapping");
-        continue;
-      }
-      const std::string key = kv.first.Scalar();
-      if (auto it = seen.find(key); it != seen.end()) {
-        error(kv.first, "duplicate key '" + key + "' (first at line " + std::to_string(it->second) + ")");
-        continue;
-      }
-      seen[key] = mark(kv.first).line;
-      f(key, kv.first, kv.second);
-    }
+    for (const auto& kv : map)
+      if (!kv.first.IsScalar())
+        d_.push_back(error_at(mark(kv.first), std::string("a key in ") + what + " must be a name, not a list or a mapping",
+                              "yaml.complex-key"));
+    each_entry(map, f);
   }
 
   bool string_of(const YAML::Node& n, const char* what, std::string& out) {
@@ -91,8 +79,6 @@ class Parser {
     return true;
   }
 
-  static bool plain(const YAML::Node& n) { return n.Tag() == "?"; }
-
   static std::string number_text_of(double v) {
     std::ostringstream s;
     s << v;
@@ -107,27 +93,19 @@ class Parser {
     return false;
   }
 
-  static bool number_text(const std::string& s, double& v) {
-    if (s.empty()) return false;
-    const char* b = s.data();
-    const char* e = s.data() + s.size();
-    if (*b == '+') ++b;
-    auto r = std::from_chars(b, e, v);
-    return r.ec == std::errc() && r.ptr == e && std::isfinite(v);  // "nan" would pass every range check
-  }
-
+  // Finite and decimal: "nan" would pass every range check.
   bool number_of(const YAML::Node& n, const char* what, double& out) {
-    if (!n.IsScalar() || !plain(n) || !number_text(n.Scalar(), out)) {
-      error(n, std::string(what) + " must be a number");
+    const NumberProblem p = is_plain(n) ? read_number(n.Scalar(), out) : NumberProblem::NotANumber;
+    if (p != NumberProblem::None) {
+      error(n, std::string(what) + " must be a number" + number_hint(p));
       return false;
     }
     return true;
   }
 
-  // Only the YAML 1.2 spellings: yaml-cpp would also take "yes", "on", "n"...
   bool bool_of(const YAML::Node& n, const char* what, bool& out) {
-    if (n.IsScalar() && plain(n) && (n.Scalar() == "true" || n.Scalar() == "false")) {
-      out = n.Scalar() == "true";
+    if (const auto b = is_plain(n) ? read_bool(n.Scalar()) : std::nullopt) {
+      out = *b;
       return true;
     }
     error(n, std::string(what) + " must be true or false");
@@ -143,10 +121,10 @@ class Parser {
       return v;
     }
     const std::string& s = n.Scalar();
-    if (plain(n) && (s == "true" || s == "false")) {
+    if (const auto b = is_plain(n) ? read_bool(s) : std::nullopt) {
       v.kind = ValueDef::Kind::Bool;
-      v.boolean = s == "true";
-    } else if (plain(n) && number_text(s, v.number)) {
+      v.boolean = *b;
+    } else if (is_plain(n) && read_number(s, v.number) == NumberProblem::None) {  // else Lua (0x10 is Lua's 16)
       v.kind = ValueDef::Kind::Number;
     } else {
       v.kind = ValueDef::Kind::String;
@@ -308,16 +286,21 @@ class Parser {
   }
 
   BehaviorDef run() {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text_);
-    } catch (const YAML::Exception& e) {
-      d_.push_back(error_at({file_, e.mark.line + 1, e.mark.column + 1}, e.msg));
+    Result<YAML::Node> doc = parse_yaml(text_, file_);
+    const std::size_t first = d_.size();
+    d_.insert(d_.end(), doc.diagnostics.begin(), doc.diagnostics.end());
+    if (!doc.value) {
       BehaviorDef b;
       b.file = file_;
       return b;
     }
-    return run(root);
+    const std::size_t yaml_end = d_.size();
+    BehaviorDef b = run(*doc.value);
+    Diagnostics parsed(d_.begin() + static_cast<long>(yaml_end), d_.end());
+    d_.resize(yaml_end);
+    replace_key_findings(d_, first, parsed);
+    d_.insert(d_.end(), parsed.begin(), parsed.end());
+    return b;
   }
 
   BehaviorDef run(const YAML::Node& root) {
@@ -392,6 +375,24 @@ int BehaviorDef::state_index(const std::string& name) const {
   for (std::size_t i = 0; i < states.size(); ++i)
     if (states[i].name == name) return static_cast<int>(i);
   return -1;
+}
+
+void replace_key_findings(Diagnostics& d, std::size_t first, Diagnostics& parsed) {
+  auto same_place = [](const Diagnostic& a, const Diagnostic& b) {
+    return a.where.line == b.where.line && a.where.col == b.where.col && a.where.file == b.where.file;
+  };
+  for (auto it = parsed.begin(); it != parsed.end();) {
+    auto general = it->code == "yaml.complex-key"
+                       ? std::find_if(d.begin() + static_cast<long>(first), d.end(),
+                                      [&](const Diagnostic& x) { return x.code == it->code && same_place(x, *it); })
+                       : d.end();
+    if (general == d.end()) {
+      ++it;
+      continue;
+    }
+    *general = std::move(*it);
+    it = parsed.erase(it);
+  }
 }
 
 BehaviorDef parse_behavior(const std::string& text, const std::string& file, Diagnostics& diags) {

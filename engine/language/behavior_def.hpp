@@ -88,5 +88,9 @@ struct BehaviorDef {
 BehaviorDef parse_behavior(const std::string& text, const std::string& file, Diagnostics& diags);
 // The same for a document already loaded from `text` (the text is needed for positions).
 BehaviorDef parse_behavior(const YAML::Node& root, const std::string& text, const std::string& file, Diagnostics& diags);
+// The parser reports a key that is not a name in words naming its map ("a key in states must be
+// a name"): each such finding in `parsed` takes the place of the YAML layer's general one at the
+// same position in d[first..] and leaves `parsed`.
+void replace_key_findings(Diagnostics& d, std::size_t first, Diagnostics& parsed);
 
 }  // namespace activa

@@ -11,8 +11,8 @@ namespace activa::gamecontroller {
 
 // Loaded as the link's configuration; the timing (answer every 1 s, silent after 2 s) is the
 // league's and stays in LinkConfig's defaults.
-platform::Loaded<LinkConfig> load_player_config(const std::string& path);
-platform::Loaded<LinkConfig> parse_player_config(const std::string& text, const std::string& file);
+Result<LinkConfig> load_player_config(const std::string& path);
+Result<LinkConfig> parse_player_config(const std::string& text, const std::string& file);
 std::string default_player_config_path();
 
 }  // namespace activa::gamecontroller

@@ -43,77 +43,60 @@ std::string lower_extension(const std::string& path) {
   return e;
 }
 
-std::optional<Frame> read_image(const std::string& path, std::string& error) {
+Result<Frame> refused(const std::string& path, std::string msg) {
+  return Result<Frame>::failure(error_at({path, 0, 0}, std::move(msg), "frame"));
+}
+
+Result<Frame> read_image(const std::string& path) {
   cv::Mat bgr;
   try {
     bgr = cv::imread(path, cv::IMREAD_COLOR);
   } catch (const cv::Exception& e) {
-    error = path + ": cannot decode image: " + e.what();
-    return std::nullopt;
+    return refused(path, std::string("cannot decode image: ") + e.what());
   }
-  if (bgr.empty()) {
-    error = path + ": cannot read image (missing, or not a valid PNG/JPEG)";
-    return std::nullopt;
-  }
+  if (bgr.empty()) return refused(path, "cannot read image (missing, or not a valid PNG/JPEG)");
   // YUYV pairs pixels: an odd last column has no partner and is dropped.
   if (bgr.cols % 2) bgr = bgr.colRange(0, bgr.cols - 1).clone();
-  if (bgr.cols == 0) {
-    error = path + ": image is narrower than one YUYV pixel pair";
-    return std::nullopt;
-  }
+  if (bgr.cols == 0) return refused(path, "image is narrower than one YUYV pixel pair");
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  return rgb_to_frame(rgb.ptr<std::uint8_t>(0), rgb.cols, rgb.rows);
+  return Result<Frame>{rgb_to_frame(rgb.ptr<std::uint8_t>(0), rgb.cols, rgb.rows), {}};
 }
 
-std::optional<Frame> read_raw(const std::string& path, int width, int height, std::string& error) {
-  if (width <= 0 || height <= 0 || width % 2) {
-    error = path + ": raw YUYV needs an even width and a height (--size WxH), got " + std::to_string(width) + "x" +
-            std::to_string(height);
-    return std::nullopt;
-  }
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) {
-    error = path + ": cannot open";
-    return std::nullopt;
-  }
-  const auto size = static_cast<std::size_t>(in.tellg());
+Result<Frame> read_raw(const std::string& path, int width, int height, std::uintmax_t size) {
+  if (width <= 0 || height <= 0 || width % 2)
+    return refused(path, "raw YUYV needs an even width and a height (--size WxH), got " + std::to_string(width) + "x" +
+                             std::to_string(height));
   const std::size_t want = static_cast<std::size_t>(width) * height * 2;
-  if (size != want) {
-    error = path + ": " + std::to_string(size) + " bytes, but a " + std::to_string(width) + "x" +
-            std::to_string(height) + " YUYV frame has " + std::to_string(want) +
-            (size < want ? " (truncated?)" : " (wrong --size?)");
-    return std::nullopt;
-  }
+  if (size != want)
+    return refused(path, std::to_string(size) + " bytes, but a " + std::to_string(width) + "x" + std::to_string(height) +
+                             " YUYV frame has " + std::to_string(want) + (size < want ? " (truncated?)" : " (wrong --size?)"));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return refused(path, "cannot open");
   Frame f;
   f.width = width;
   f.height = height;
-  f.yuyv.resize(size);
-  in.seekg(0);
-  in.read(reinterpret_cast<char*>(f.yuyv.data()), static_cast<std::streamsize>(size));
-  if (!in) {
-    error = path + ": read failed";
-    return std::nullopt;
-  }
-  return f;
+  f.yuyv.resize(want);
+  in.read(reinterpret_cast<char*>(f.yuyv.data()), static_cast<std::streamsize>(want));
+  if (!in) return refused(path, "read failed");
+  return Result<Frame>{std::move(f), {}};
 }
 
 }  // namespace
 
-std::optional<Frame> read_frame_file(const std::string& path, int width, int height, std::string& error) {
+Result<Frame> read_frame_file(const std::string& path, int width, int height) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  const auto st = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(st)) {
-    error = path + ": no such file";
-    return std::nullopt;
-  }
-  if (std::filesystem::is_directory(st)) {
-    error = path + ": is a folder, not a frame file";
-    return std::nullopt;
-  }
+  const auto st = fs::status(path, ec);
+  if (!fs::exists(st)) return refused(path, "no such file");
+  if (fs::is_directory(st)) return refused(path, "is a folder, not a frame file");
+  // A device or a FIFO would be read without end, or wait.
+  if (!fs::is_regular_file(st)) return refused(path, "not a regular file (a device, a pipe or a socket cannot be read as a frame)");
   const std::string ext = lower_extension(path);
-  if (ext == "png" || ext == "jpg" || ext == "jpeg") return read_image(path, error);
-  return read_raw(path, width, height, error);
+  if (ext == "png" || ext == "jpg" || ext == "jpeg") return read_image(path);
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return refused(path, "cannot open");
+  return read_raw(path, width, height, size);
 }
 
 }  // namespace activa::platform

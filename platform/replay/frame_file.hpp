@@ -4,17 +4,18 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <string>
+
+#include "engine/files/result.hpp"
 
 #include "platform/robot.hpp"
 
 namespace activa::platform {
 
 // `.png`, `.jpg`, `.jpeg` are decoded (width/height ignored; an odd last column is dropped);
-// anything else is raw YUYV of exactly width x height (checked against the file size). On
-// failure nullopt and `error` = "file: message".
-std::optional<Frame> read_frame_file(const std::string& path, int width, int height, std::string& error);
+// anything else is raw YUYV of exactly width x height (checked against the file size). Refused
+// with one diagnostic, "file: error: message" (a regular file only: never a device or a FIFO).
+Result<Frame> read_frame_file(const std::string& path, int width, int height);
 
 // RGB (interleaved, 3 bytes a pixel) to a YUYV frame; width must be even.
 Frame rgb_to_frame(const std::uint8_t* rgb, int width, int height);

@@ -1,18 +1,18 @@
 #include "platform/replay/replay_robot.hpp"
 
-
 #include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
 #include "platform/kinematics.hpp"
+#include "platform/paths.hpp"
 #include "platform/replay/frame_file.hpp"
 
 namespace activa::platform {
 ReplayRobot::ReplayRobot(ReplayOptions options) : opts_(std::move(options)), selected_(opts_.camera) {
   const std::string path = opts_.robot_config.empty() ? default_robot_config_path() : opts_.robot_config;
   auto cfg = load_robot_config(path);
-  if (!cfg) throw std::runtime_error(cfg.message().empty() ? path + ": cannot load robot config" : cfg.message());
+  if (!cfg) throw std::runtime_error(cfg.message());
   cfg_ = *cfg.value;
   torso_height_ = standing_torso_height(cfg_);
   if (!(opts_.fps > 0)) opts_.fps = cfg_.fps;
@@ -29,8 +29,9 @@ bool ReplayRobot::advance() {
   if (next_ > 1) t_ += 1.0 / opts_.fps;  // the first frame is exposed at t = 0
   Frame* f = opts_.cache && cache_[i] ? &*cache_[i] : nullptr;
   if (!f) {
-    auto read = read_frame_file(current_, opts_.width, opts_.height, error_);
+    auto read = read_frame_file(current_, opts_.width, opts_.height);
     if (!read) {
+      error_ = read.diagnostics.empty() ? current_ + ": error: cannot read the frame" : read.diagnostics.front().str();
       current_frame_ = nullptr;  // a bad file shows nothing rather than the previous image again
       return false;
     }

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "platform/config.hpp"
+#include "platform/robot_config.hpp"
 #include "platform/robot.hpp"
 
 namespace activa::platform {
@@ -43,7 +43,7 @@ class ReplayRobot : public Robot {
   explicit ReplayRobot(ReplayOptions options);
 
   // Delivers the next file's frame and moves the clock by 1/fps. False at the end (done()) or
-  // when the file is bad: then error() says "file: message", no frame is available until the
+  // when the file is bad: then error() says "file: error: message", no frame is available until the
   // next good one, and the next advance() goes on with the following file.
   bool advance();
   bool done() const { return opts_.files.empty() || (!opts_.loop && next_ >= opts_.files.size()); }

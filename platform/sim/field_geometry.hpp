@@ -7,7 +7,7 @@
 #include <array>
 #include <vector>
 
-#include "platform/config.hpp"
+#include "platform/field_config.hpp"
 
 namespace activa::platform::sim {
 

@@ -15,8 +15,8 @@ double seconds(YamlReader& r, const YAML::Node& map, const char* key, double fal
 
 GameEvent read_event(YamlReader& r, const YAML::Node& e, double default_penalty_s) {
   GameEvent x;
-  x.line = e.Mark().line + 1;
-  r.keys(e, {"t", "penalise", "goal", "state"});
+  x.line = r.mark(e).line;
+  r.check_keys(e, {"t", "penalise", "goal", "state"}, "a game event");
   x.t = r.number(e, "t");
   if (x.t < 0) r.error(e["t"], "event time must not be negative");
   const int kinds = (e["penalise"] ? 1 : 0) + (e["goal"] ? 1 : 0) + (e["state"] ? 1 : 0);
@@ -27,7 +27,7 @@ GameEvent read_event(YamlReader& r, const YAML::Node& e, double default_penalty_
   if (e["penalise"]) {
     x.kind = GameEvent::Kind::Penalise;
     const YAML::Node p = r.map(e, "penalise");
-    r.keys(p, {"penalty", "secs"});
+    r.check_keys(p, {"penalty", "secs"}, "penalise");
     const std::string name = r.string(p, "penalty", "pushing");
     if (const auto pen = gamecontroller::penalty_from_name(name); pen && *pen != gamecontroller::Penalty::None)
       x.penalty = *pen;
@@ -59,7 +59,8 @@ GameScript read_game_script(YamlReader& r, const YAML::Node& node) {
     r.error(node, "game must be a map (ready_s, set_s, half_s, kickoff, opponent_team, events)");
     return g;
   }
-  r.keys(node, {"initial_s", "ready_s", "set_s", "half_s", "kickoff_hold_s", "penalty_s", "kickoff", "opponent_team", "events"});
+  r.check_keys(node, {"initial_s", "ready_s", "set_s", "half_s", "kickoff_hold_s", "penalty_s", "kickoff", "opponent_team", "events"},
+               "game");
   g.initial_s = seconds(r, node, "initial_s", g.initial_s);
   g.ready_s = seconds(r, node, "ready_s", g.ready_s);
   g.set_s = seconds(r, node, "set_s", g.set_s);

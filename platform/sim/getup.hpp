@@ -4,7 +4,7 @@
 // posture (within a tolerance).
 #pragma once
 
-#include "platform/config.hpp"
+#include "platform/robot_config.hpp"
 #include "platform/robot.hpp"
 
 namespace activa::platform::sim {

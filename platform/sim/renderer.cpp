@@ -5,6 +5,8 @@
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 
+#include "platform/angles.hpp"
+
 namespace activa::platform::sim {
 namespace {
 
@@ -157,7 +159,7 @@ void Renderer::draw_ball(const Eigen::Vector2d& ball) {
   const double ax0 = std::sqrt(s0), ax1 = std::sqrt(s1);
   if (ax0 > 4000 || ax1 > 4000) return;
   const Eigen::Vector2d e0 = es.eigenvectors().col(0);
-  const double angle = std::atan2(e0.y(), e0.x()) * 180.0 / std::numbers::pi;
+  const double angle = degrees(std::atan2(e0.y(), e0.x()));
   const cv::Point pc(static_cast<int>(std::lround((centre.x() - 0.5) * kScale)),
                      static_cast<int>(std::lround((centre.y() - 0.5) * kScale)));
   const cv::Size axes(static_cast<int>(std::lround(ax0 * kScale)), static_cast<int>(std::lround(ax1 * kScale)));

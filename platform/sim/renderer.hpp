@@ -11,7 +11,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "platform/config.hpp"
+#include "platform/sim/sim_params.hpp"
 #include "platform/robot.hpp"
 #include "platform/sim/field_geometry.hpp"
 #include "platform/sim/rng.hpp"

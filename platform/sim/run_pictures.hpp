@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "platform/config.hpp"
+#include "platform/sim/sim_params.hpp"
 #include "platform/sim/field_geometry.hpp"
 
 namespace activa::platform {

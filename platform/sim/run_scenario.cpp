@@ -18,10 +18,10 @@ std::string numbered(const std::string& dir, const char* stem, int n) {
   return (std::filesystem::path(dir) / name).string();
 }
 
-bool make_dir(const std::string& dir, std::vector<std::string>& errors) {
+bool make_dir(const std::string& dir, Diagnostics& errors) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) errors.push_back(format_error(dir, 1, 1, "cannot create directory: " + ec.message()));
+  if (ec) errors.push_back(error_at({dir, 0, 0}, "cannot create directory: " + ec.message()));
   return !ec;
 }
 
@@ -39,17 +39,15 @@ bool save_frame_png(const Frame& f, const std::string& path) {
   }
 }
 
-Loaded<RunSummary> run_scenario(const Scenario& sc, const RunOptions& opt, const CycleHook& hook) {
-  Loaded<RunSummary> out;
+Result<RunSummary> run_scenario(const Scenario& sc, const RunOptions& opt, const CycleHook& hook) {
+  Result<RunSummary> out;
   if (opt.cycle <= 0) {
-    out.errors.push_back(format_error(sc.file, 1, 1, "cycle must be positive"));
+    out.diagnostics.push_back(error_at({sc.file, 0, 0}, "cycle must be positive"));
     return out;
   }
   auto made = Simulator::from_scenario(sc);
-  if (!made.ok()) {
-    out.errors = made.errors;
-    return out;
-  }
+  out.diagnostics = made.diagnostics;
+  if (!made.ok()) return out;
   Simulator& sim = **made.value;
   sim.referee().set_rules(opt.referee);
   RunSummary summary;
@@ -58,7 +56,7 @@ Loaded<RunSummary> run_scenario(const Scenario& sc, const RunOptions& opt, const
   if (!opt.log_path.empty()) {
     log = std::make_unique<EventLog>(opt.log_path);
     if (!log->ok()) {
-      out.errors.push_back(format_error(opt.log_path, 1, 1, "cannot open log for writing"));
+      out.diagnostics.push_back(error_at({opt.log_path, 0, 0}, "cannot open log for writing"));
       return out;
     }
     sim.set_event_log(log.get());
@@ -67,8 +65,8 @@ Loaded<RunSummary> run_scenario(const Scenario& sc, const RunOptions& opt, const
   const bool want_replay = !opt.replay_dir.empty() || !opt.summary_png.empty();
   Replay replay(sim.setup().field, sim.setup().sim);
   if (want_replay) sim.set_replay(&replay);
-  if (!opt.replay_dir.empty() && !make_dir(opt.replay_dir, out.errors)) return out;
-  if (!opt.frames_dir.empty() && !make_dir(opt.frames_dir, out.errors)) return out;
+  if (!opt.replay_dir.empty() && !make_dir(opt.replay_dir, out.diagnostics)) return out;
+  if (!opt.frames_dir.empty() && !make_dir(opt.frames_dir, out.diagnostics)) return out;
 
   const long cycles = std::lround(sc.duration / opt.cycle);
   const long replay_every = opt.replay_every > 0 ? std::max(1L, std::lround(opt.replay_every / opt.cycle)) : 0;
@@ -102,7 +100,7 @@ Loaded<RunSummary> run_scenario(const Scenario& sc, const RunOptions& opt, const
     if (replay.write_summary(opt.summary_png))
       summary.written.push_back(opt.summary_png);
     else
-      out.errors.push_back(format_error(opt.summary_png, 1, 1, "cannot write the summary picture"));
+      out.diagnostics.push_back(error_at({opt.summary_png, 0, 0}, "cannot write the summary picture"));
   }
   summary.sim_time = sim.time();
   summary.goals = sim.world().goals().size();

@@ -40,7 +40,7 @@ struct RunSummary {
 // Called once per cycle before the simulator advances by options.cycle. log may be null.
 using CycleHook = std::function<void(Simulator& sim, EventLog* log)>;
 
-Loaded<RunSummary> run_scenario(const Scenario& scenario, const RunOptions& options, const CycleHook& hook = {});
+Result<RunSummary> run_scenario(const Scenario& scenario, const RunOptions& options, const CycleHook& hook = {});
 
 // Saves a YUYV frame as a colour PNG (for people; perception reads the YUYV itself).
 bool save_frame_png(const Frame& frame, const std::string& path);

@@ -4,11 +4,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
-#include "platform/config.hpp"
+#include "engine/files/user_file.hpp"
 #include "engine/files/yaml_reader.hpp"
+#include "platform/paths.hpp"
 
 namespace activa::platform {
 namespace {
@@ -22,31 +21,26 @@ std::string resolve(const std::string& file, const std::string& rel) {
 
 }  // namespace
 
-Loaded<Scenario> parse_scenario(const std::string& text, const std::string& file) {
-  Loaded<Scenario> out;
-  const YAML::Node root = load_yaml_text(text, file, out.errors);
-  if (!out.errors.empty()) return out;
+Result<Scenario> parse_scenario(const std::string& text, const std::string& file) {
   YamlReader r(file);
+  const YAML::Node root = r.parse_map(text, "a scenario must be a map (seed, duration, robot, ball, events)");
+  if (!root) return r.result(Scenario{});
   Scenario s;
   s.file = file;
-  if (!root.IsMap()) {
-    r.error(root, "a scenario must be a map (seed, duration, robot, ball, events)");
-    out.errors = r.errors();
-    return out;
-  }
-  r.keys(root, {"seed", "duration", "robot", "ball", "events", "robot_config", "field_config", "sim_config", "game"});
-  if (root["seed"]) {
-    try {
-      s.seed = root["seed"].as<std::uint64_t>();
-    } catch (const YAML::Exception&) {
-      r.error(root["seed"], "seed must be a non-negative integer");
-    }
+  r.check_keys(root, {"seed", "duration", "robot", "ball", "events", "robot_config", "field_config", "sim_config", "game"});
+  if (const YAML::Node seed = root["seed"]) {
+    std::int64_t v = 0;
+    const NumberProblem p = is_plain(seed) ? read_integer(seed.Scalar(), v) : NumberProblem::NotANumber;
+    if (p != NumberProblem::None || v < 0)
+      r.error(seed, "seed must be a non-negative integer" + number_hint(p));
+    else
+      s.seed = static_cast<std::uint64_t>(v);
   }
   s.duration = r.number(root, "duration", s.duration);
   if (s.duration <= 0) r.error(root["duration"], "duration must be positive");
   if (root["robot"]) {
     const YAML::Node rb = r.map(root, "robot");
-    r.keys(rb, {"x", "y", "theta", "head_yaw", "head_pitch"});
+    r.check_keys(rb, {"x", "y", "theta", "head_yaw", "head_pitch"});
     s.robot_pose = Eigen::Vector3d(r.number(rb, "x", s.robot_pose.x()), r.number(rb, "y", s.robot_pose.y()),
                                    r.number(rb, "theta", s.robot_pose.z()));
     s.head_yaw = r.number(rb, "head_yaw", 0.0);
@@ -54,7 +48,7 @@ Loaded<Scenario> parse_scenario(const std::string& text, const std::string& file
   }
   if (root["ball"]) {
     const YAML::Node b = r.map(root, "ball");
-    r.keys(b, {"x", "y", "vx", "vy"});
+    r.check_keys(b, {"x", "y", "vx", "vy"});
     s.ball = Eigen::Vector2d(r.number(b, "x", 0.0), r.number(b, "y", 0.0));
     s.ball_velocity = Eigen::Vector2d(r.number(b, "vx", 0.0), r.number(b, "vy", 0.0));
   }
@@ -66,9 +60,9 @@ Loaded<Scenario> parse_scenario(const std::string& text, const std::string& file
         r.error(e, "an event must be a map like {t: 1.0, push: {direction: front}}");
         continue;
       }
-      r.keys(e, {"t", "push", "move_ball", "add_robot"});
+      r.check_keys(e, {"t", "push", "move_ball", "add_robot"});
       ScenarioEvent x;
-      x.line = e.Mark().line + 1;
+      x.line = r.mark(e).line;
       x.t = r.number(e, "t");
       if (x.t < 0) r.error(e["t"], "event time must not be negative");
       const int kinds = (e["push"] ? 1 : 0) + (e["move_ball"] ? 1 : 0) + (e["add_robot"] ? 1 : 0);
@@ -78,20 +72,20 @@ Loaded<Scenario> parse_scenario(const std::string& text, const std::string& file
       }
       if (e["push"]) {
         const YAML::Node p = r.map(e, "push");
-        r.keys(p, {"direction"});
+        r.check_keys(p, {"direction"});
         x.kind = ScenarioEvent::Kind::Push;
         const std::string d = r.string(p, "direction");
         if (d != "front" && d != "back") r.error(p["direction"] ? p["direction"] : p, "direction must be front or back, found '" + d + "'");
         x.fall_front = d == "front";
       } else if (e["move_ball"]) {
         const YAML::Node m = r.map(e, "move_ball");
-        r.keys(m, {"x", "y", "vx", "vy"});
+        r.check_keys(m, {"x", "y", "vx", "vy"});
         x.kind = ScenarioEvent::Kind::MoveBall;
         x.pose = Eigen::Vector3d(r.number(m, "x"), r.number(m, "y"), 0.0);
         x.velocity = Eigen::Vector2d(r.number(m, "vx", 0.0), r.number(m, "vy", 0.0));
       } else {
         const YAML::Node a = r.map(e, "add_robot");
-        r.keys(a, {"x", "y", "theta", "team"});
+        r.check_keys(a, {"x", "y", "theta", "team"});
         x.kind = ScenarioEvent::Kind::AddRobot;
         x.pose = Eigen::Vector3d(r.number(a, "x"), r.number(a, "y"), r.number(a, "theta", 0.0));
         const std::string team = r.string(a, "team", "blue");
@@ -106,17 +100,11 @@ Loaded<Scenario> parse_scenario(const std::string& text, const std::string& file
   s.robot_config = root["robot_config"] ? resolve(file, r.string(root, "robot_config")) : default_robot_config_path();
   s.field_config = root["field_config"] ? resolve(file, r.string(root, "field_config")) : default_field_config_path();
   s.sim_config = root["sim_config"] ? resolve(file, r.string(root, "sim_config")) : default_sim_params_path();
-  out.errors = r.errors();
-  if (out.errors.empty()) out.value = std::move(s);
-  return out;
+  return r.result(std::move(s));
 }
 
-Loaded<Scenario> load_scenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Loaded<Scenario>{std::nullopt, {format_error(path, 1, 1, "cannot open scenario file")}};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scenario(ss.str(), path);
+Result<Scenario> load_scenario(const std::string& path) {
+  return load_user_file(path, parse_scenario, "cannot open scenario file");
 }
 
 Scenario random_start(std::uint64_t seed, double duration) {

@@ -54,8 +54,8 @@ struct Scenario {
   std::optional<GameScript> game;  // a game against the simulated GameController
 };
 
-Loaded<Scenario> parse_scenario(const std::string& text, const std::string& file);
-Loaded<Scenario> load_scenario(const std::string& path);
+Result<Scenario> parse_scenario(const std::string& text, const std::string& file);
+Result<Scenario> load_scenario(const std::string& path);
 // A random kick-off for the forward: robot anywhere in its own half (x < 0) facing anywhere,
 // ball anywhere on the field; default configs; deterministic for a seed.
 Scenario random_start(std::uint64_t seed, double duration = 120.0);

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "platform/sim/getup.hpp"
+#include "platform/angles.hpp"
 
 namespace activa::platform::sim {
 namespace {
@@ -358,7 +359,7 @@ void SimRobot::step_kicks(double h) {
       const double rel = wrap(std::atan2(dir.y(), dir.x()) - me.pose.z());
       world_.emit("kick", {{"leg", left ? "left" : "right"},
                            {"speed", speed},
-                           {"direction_deg", rel * 180 / std::numbers::pi},
+                           {"direction_deg", degrees(rel)},
                            {"foot_speed", foot_speed}});
     } else {
       // A slow touch pushes the ball along without a kick.

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "platform/config.hpp"
+#include "platform/sim/sim_params.hpp"
 #include "platform/kinematics.hpp"
 #include "platform/robot.hpp"
 #include "platform/sim/renderer.hpp"

@@ -15,13 +15,11 @@ Simulator::Simulator(const SimSetup& setup, std::uint64_t seed) : setup_(setup),
   robot_ = std::make_unique<SimRobot>(setup_.robot, setup_.sim, world_, id, seed);
 }
 
-Loaded<std::unique_ptr<Simulator>> Simulator::from_scenario(const Scenario& sc) {
-  Loaded<std::unique_ptr<Simulator>> out;
+Result<std::unique_ptr<Simulator>> Simulator::from_scenario(const Scenario& sc) {
+  Result<std::unique_ptr<Simulator>> out;
   auto setup = load_sim_setup(sc.robot_config, sc.field_config, sc.sim_config);
-  if (!setup.ok()) {
-    out.errors = setup.errors;
-    return out;
-  }
+  out.diagnostics = setup.diagnostics;
+  if (!setup.ok()) return out;
   auto sim = std::make_unique<Simulator>(*setup.value, sc.seed);
   sim->robot().set_pose(sc.robot_pose);
   sim->robot().set_head_angles(sc.head_yaw, sc.head_pitch);
@@ -31,13 +29,11 @@ Loaded<std::unique_ptr<Simulator>> Simulator::from_scenario(const Scenario& sc) 
   return out;
 }
 
-Loaded<std::unique_ptr<Simulator>> Simulator::with_defaults(std::uint64_t seed) {
-  Loaded<std::unique_ptr<Simulator>> out;
+Result<std::unique_ptr<Simulator>> Simulator::with_defaults(std::uint64_t seed) {
+  Result<std::unique_ptr<Simulator>> out;
   auto setup = load_default_sim_setup();
-  if (!setup.ok()) {
-    out.errors = setup.errors;
-    return out;
-  }
+  out.diagnostics = setup.diagnostics;
+  if (!setup.ok()) return out;
   out.value = std::make_unique<Simulator>(*setup.value, seed);
   return out;
 }

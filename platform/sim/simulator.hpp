@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "platform/config.hpp"
+#include "platform/sim/sim_params.hpp"
 #include "platform/event_log.hpp"
 #include "platform/sim/referee.hpp"
 #include "platform/sim/run_pictures.hpp"
@@ -20,9 +20,9 @@ class Simulator {
  public:
   Simulator(const SimSetup& setup, std::uint64_t seed);
   // Loads the scenario's configs and sets up its start state and events.
-  static Loaded<std::unique_ptr<Simulator>> from_scenario(const Scenario& scenario);
+  static Result<std::unique_ptr<Simulator>> from_scenario(const Scenario& scenario);
   // The default configs (platform/config), seed given.
-  static Loaded<std::unique_ptr<Simulator>> with_defaults(std::uint64_t seed);
+  static Result<std::unique_ptr<Simulator>> with_defaults(std::uint64_t seed);
 
   World& world() { return world_; }
   const World& world() const { return world_; }

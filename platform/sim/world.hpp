@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "platform/config.hpp"
+#include "platform/field_config.hpp"
 #include "platform/sim/field_geometry.hpp"
 
 namespace activa::platform::sim {

@@ -1,46 +1,42 @@
 #include "primitives/vision/calibrate.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <unordered_map>
 
+#include "engine/files/user_file.hpp"
+#include "engine/files/yaml_reader.hpp"
 #include "platform/replay/frame_file.hpp"
 
 namespace activa::perception {
 namespace {
 
+// The shared reader's errors, remembering that one happened.
 struct Err {
-  const std::string& file;
-  Diagnostics& diags;
+  YamlReader& r;
   bool ok = true;
-  void operator()(const YAML::Mark& m, const std::string& msg) {
-    diags.push_back({file, m.line + 1, m.column + 1, msg});
+  void operator()(const YAML::Node& n, const std::string& msg) {
+    r.error(n, msg);
     ok = false;
   }
 };
 
 std::optional<std::vector<int>> ints(const YAML::Node& n, std::size_t count, Err& err, const std::string& what) {
   if (!n.IsSequence() || (count && n.size() != count)) {
-    err(n.Mark(), what + " must be a list of " + std::to_string(count) + " integers");
+    err(n, what + " must be a list of " + std::to_string(count) + " integers");
     return std::nullopt;
   }
   std::vector<int> out;
   for (const auto& v : n) {
-    try {
-      if (!v.IsScalar()) throw YAML::Exception(v.Mark(), "");
-      std::size_t used = 0;
-      const int x = std::stoi(v.Scalar(), &used);
-      if (used != v.Scalar().size()) throw YAML::Exception(v.Mark(), "");
-      out.push_back(x);
-    } catch (...) {
-      err(v.Mark(), what + ": '" + (v.IsScalar() ? v.Scalar() : std::string("?")) + "' is not an integer");
+    std::int64_t x = 0;
+    const NumberProblem p = is_plain(v) ? read_integer(v.Scalar(), x) : NumberProblem::NotANumber;
+    if (p != NumberProblem::None || x < INT32_MIN || x > INT32_MAX) {
+      err(v, what + ": '" + (v.IsScalar() ? v.Scalar() : std::string("?")) + "' is not an integer" + number_hint(p));
       return std::nullopt;
     }
+    out.push_back(static_cast<int>(x));
   }
   return out;
 }
@@ -58,28 +54,24 @@ bool in_polygon(const std::vector<std::pair<double, double>>& poly, double x, do
 
 }  // namespace
 
-std::optional<CalibrationReport> calibrate_from_annotations(const std::string& annotation_path,
-                                                            const std::string& frames_dir, Diagnostics& diags) {
+Result<CalibrationReport> calibrate_from_annotations(const std::string& annotation_path, const std::string& frames_dir) {
   namespace fs = std::filesystem;
-  std::ifstream in(annotation_path, std::ios::binary);
-  if (!in) {
-    diags.push_back({annotation_path, 0, 0, "cannot open annotation file"});
-    return std::nullopt;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  Err err{annotation_path, diags};
+  auto text = read_user_file(annotation_path, "cannot open annotation file");
+  if (!text) return Result<CalibrationReport>::failure(std::move(text.diagnostics));
+  YamlReader reader(annotation_path);
+  Err err{reader};
   fs::path dir = frames_dir.empty() ? fs::path(annotation_path).parent_path() : fs::path(frames_dir);
 
   CalibrationReport rep;
   rep.calibration.source = annotation_path;
   // Samples per class, keyed by quantised cell (the table's resolution) to keep the file small.
   std::array<std::map<int, std::uint32_t>, kColourClassCount> samples;
-  try {
-    const YAML::Node root = YAML::Load(text.str());
+  {
+    const YAML::Node root = reader.parse(*text.value);
+    if (!root) return Result<CalibrationReport>::failure(std::move(reader.diagnostics()));
     if (!root.IsMap()) {
-      err(root.Mark(), "annotation file must be a mapping with 'regions'");
-      return std::nullopt;
+      err(root, "annotation file must be a mapping with 'regions'");
+      return Result<CalibrationReport>::failure(std::move(reader.diagnostics()));
     }
     int width = 0, height = 0;
     if (const auto& s = root["size"]) {
@@ -87,44 +79,44 @@ std::optional<CalibrationReport> calibrate_from_annotations(const std::string& a
     }
     // Table options and detector thresholds follow the calibration format, parsed by its parser.
     if (const auto& f = root["frames"]; f && frames_dir.empty()) {
-      if (!f.IsScalar()) err(f.Mark(), "frames must be a directory name");
+      if (!f.IsScalar()) err(f, "frames must be a directory name");
       else dir = fs::path(annotation_path).parent_path() / f.Scalar();
     }
     if (const auto& d = root["description"]) {
-      if (!d.IsScalar()) err(d.Mark(), "description must be text");
+      if (!d.IsScalar()) err(d, "description must be text");
       else rep.description = d.Scalar();
     }
-    if (!parse_calibration_node(root, annotation_path, {"size", "frames", "regions", "description"}, false,
-                                rep.calibration, diags))
+    if (!parse_calibration_node(root, reader, {"size", "frames", "regions", "description"}, false, rep.calibration))
       err.ok = false;
     const auto& regions = root["regions"];
     if (!regions || !regions.IsSequence() || regions.size() == 0) {
-      err(regions ? regions.Mark() : root.Mark(), "'regions' must be a non-empty list");
-      return std::nullopt;
+      err(regions ? regions : root, "'regions' must be a non-empty list");
+      return Result<CalibrationReport>::failure(std::move(reader.diagnostics()));
     }
     std::unordered_map<std::string, std::optional<platform::Frame>> cache;
     for (const auto& r : regions) {
       if (!r.IsMap()) {
-        err(r.Mark(), "a region must be a mapping {frame, class, box|ellipse|polygon}");
+        err(r, "a region must be a mapping {frame, class, box|ellipse|polygon}");
         continue;
       }
+      reader.check_keys(r, {"frame", "class", "box", "ellipse", "polygon"}, "a region");
       const auto& fn = r["frame"];
       const auto& cn = r["class"];
       if (!fn || !cn) {
-        err(r.Mark(), "a region needs 'frame' and 'class'");
+        err(r, "a region needs 'frame' and 'class'");
         continue;
       }
       const auto cls = parse_colour_class(cn.Scalar());
       if (!cls) {
-        err(cn.Mark(), "unknown colour class '" + cn.Scalar() + "' (expected orange, green, white, yellow, blue or none)");
+        err(cn, "unknown colour class '" + cn.Scalar() + "' (expected orange, green, white, yellow, blue or none)");
         continue;
       }
       auto it = cache.find(fn.Scalar());
       if (it == cache.end()) {
-        std::string e;
-        auto img = platform::read_frame_file((dir / fn.Scalar()).string(), width, height, e);
-        if (!img) err(fn.Mark(), "cannot use frame '" + fn.Scalar() + "': " + e);
-        it = cache.emplace(fn.Scalar(), std::move(img)).first;
+        auto img = platform::read_frame_file((dir / fn.Scalar()).string(), width, height);
+        if (!img)
+          for (const auto& d : img.diagnostics) err(fn, "cannot use frame '" + fn.Scalar() + "': " + d.where.file + ": " + d.message);
+        it = cache.emplace(fn.Scalar(), std::move(img.value)).first;
         if (it->second) ++rep.frames;
       }
       if (!it->second) continue;
@@ -141,7 +133,7 @@ std::optional<CalibrationReport> calibrate_from_annotations(const std::string& a
         if (r[key]) ++shapes;
       }
       if (shapes != 1) {
-        err(r.Mark(), "a region needs exactly one of 'box', 'ellipse', 'polygon'");
+        err(r, "a region needs exactly one of 'box', 'ellipse', 'polygon'");
         continue;
       }
       YAML::Node sn;
@@ -157,7 +149,7 @@ std::optional<CalibrationReport> calibrate_from_annotations(const std::string& a
         sn = r["polygon"];
         shape_node = &sn;
         if (!sn.IsSequence() || sn.size() < 3) {
-          err(sn.Mark(), "polygon must be a list of at least 3 points [x, y]");
+          err(sn, "polygon must be a list of at least 3 points [x, y]");
           continue;
         }
         x0 = y0 = 1 << 30, x1 = y1 = -(1 << 30);
@@ -171,7 +163,7 @@ std::optional<CalibrationReport> calibrate_from_annotations(const std::string& a
         if (bad) continue;
       }
       if (x0 < 0 || y0 < 0 || x1 >= img.width || y1 >= img.height) {
-        err(shape_node->Mark(), "region [" + std::to_string(x0) + ", " + std::to_string(y0) + ", " + std::to_string(x1) +
+        err(*shape_node, "region [" + std::to_string(x0) + ", " + std::to_string(y0) + ", " + std::to_string(x1) +
                                     ", " + std::to_string(y1) + "] is outside the " + std::to_string(img.width) + "x" +
                                     std::to_string(img.height) + " frame");
         continue;
@@ -193,17 +185,14 @@ std::optional<CalibrationReport> calibrate_from_annotations(const std::string& a
         }
       }
       if (taken == 0) {
-        err(shape_node->Mark(), "region is empty (no pixel inside it)");
+        err(*shape_node, "region is empty (no pixel inside it)");
         continue;
       }
       rep.pixels[index(*cls)] += taken;
       ++rep.regions[index(*cls)];
     }
-  } catch (const YAML::Exception& e) {
-    diags.push_back({annotation_path, e.mark.line + 1, e.mark.column + 1, e.msg});
-    return std::nullopt;
   }
-  if (!err.ok) return std::nullopt;
+  if (!err.ok || reader.failed()) return Result<CalibrationReport>::failure(std::move(reader.diagnostics()));
   // One sample per cell at the cell's centre, weighted by its pixel count.
   constexpr int half = (1 << ColourTable::kShift) / 2;
   for (int c = 0; c < kColourClassCount; ++c) {
@@ -220,7 +209,7 @@ std::optional<CalibrationReport> calibrate_from_annotations(const std::string& a
   }
   ColourTable table;
   rep.table = table.build(rep.calibration);
-  return rep;
+  return reader.result(std::move(rep));
 }
 
 std::string format_calibration_file(const CalibrationReport& r) {

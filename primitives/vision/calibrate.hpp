@@ -41,9 +41,8 @@ struct CalibrationReport {
 // `frames_dir`: where the frames named in the file are; empty = the file's `frames:` key, or
 // else the annotation file's own directory.
 // Errors (unknown class, missing frame, region outside the frame, empty region, bad YAML) are
-// file:line:col diagnostics and give nullopt.
-std::optional<CalibrationReport> calibrate_from_annotations(const std::string& annotation_path,
-                                                            const std::string& frames_dir, Diagnostics& diags);
+// file:line:col diagnostics, and no report.
+Result<CalibrationReport> calibrate_from_annotations(const std::string& annotation_path, const std::string& frames_dir);
 
 // The calibration file `activa calibrate` writes: a GENERATED header naming the annotation file
 // (by its file name, so the text does not depend on where it was run from) and its description,

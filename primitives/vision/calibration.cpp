@@ -1,12 +1,11 @@
 #include "primitives/vision/calibration.hpp"
 
-#include <yaml-cpp/yaml.h>
-
-#include <charconv>
-#include <fstream>
 #include <functional>
 #include <set>
 #include <sstream>
+
+#include "engine/files/user_file.hpp"
+#include "engine/files/yaml_reader.hpp"
 
 namespace activa::perception {
 namespace {
@@ -43,68 +42,62 @@ detector_fields() {
   return fields;
 }
 
-// Collects diagnostics while walking the YAML tree; nodes are only ever read through const
-// references (yaml-cpp's `n = n["x"]` assigns through the node).
+// Walks the YAML tree with the shared reader (positions, keys, numbers); nodes are only ever
+// read through const references (yaml-cpp's `n = n["x"]` assigns through the node).
 struct Reader {
-  const std::string& file;
-  Diagnostics& diags;
+  YamlReader& r;
   bool ok = true;
 
-  void error(const YAML::Mark& m, const std::string& msg) {
-    // yaml-cpp marks are 0-based; a null mark (-1) becomes 0 = unknown.
-    diags.push_back({file, m.line + 1, m.column + 1, msg});
+  void error(const YAML::Node& n, const std::string& msg) {
+    r.error(n, msg);
     ok = false;
   }
 
-  // A mapping whose keys are all in `allowed` and appear once (yaml-cpp keeps duplicates silently).
+  // A mapping whose keys are all in `allowed` (duplicates: parse_yaml reports them).
   bool check_map(const YAML::Node& n, const std::string& what, const std::set<std::string>& allowed) {
     if (!n.IsMap()) {
-      error(n.Mark(), what + " must be a mapping");
+      error(n, what + " must be a mapping");
       return false;
     }
-    std::set<std::string> seen;
-    for (const auto& kv : n) {
-      const std::string key = kv.first.Scalar();
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        error(kv.first.Mark(), "unknown key '" + key + "' in " + what + " (expected one of: " + list + ")");
-      } else if (!seen.insert(key).second) {
-        error(kv.first.Mark(), "duplicate key '" + key + "' in " + what);
-      }
-    }
+    const std::size_t before = r.diagnostics().size();
+    r.check_keys(n, allowed, what);
+    ok = ok && r.diagnostics().size() == before;
     return true;
   }
 
   std::optional<long> integer(const YAML::Node& n, long lo, long hi, const std::string& what) {
     if (!n.IsScalar()) {
-      error(n.Mark(), what + " must be an integer");
+      error(n, what + " must be an integer");
       return std::nullopt;
     }
     const std::string& s = n.Scalar();
-    long v = 0;
-    const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || p != s.data() + s.size()) {
-      error(n.Mark(), what + " must be an integer, got '" + s + "'");
+    std::int64_t v = 0;
+    const NumberProblem p = is_plain(n) ? read_integer(s, v) : NumberProblem::NotANumber;
+    if (p != NumberProblem::None) {
+      error(n, what + " must be an integer, got '" + s + "'" + number_hint(p));
       return std::nullopt;
     }
     if (v < lo || v > hi) {
-      error(n.Mark(), what + " " + s + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      error(n, what + " " + s + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
       return std::nullopt;
     }
-    return v;
+    return static_cast<long>(v);
   }
 
   std::optional<double> real(const YAML::Node& n, const std::string& what) {
     if (!n.IsScalar()) {
-      error(n.Mark(), what + " must be a number");
+      error(n, what + " must be a number");
       return std::nullopt;
     }
     const std::string& s = n.Scalar();
     double v = 0;
-    const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || p != s.data() + s.size()) {
-      error(n.Mark(), what + " must be a number, got '" + s + "'");
+    const NumberProblem p = is_plain(n) ? read_number(s, v) : NumberProblem::NotANumber;
+    if (p == NumberProblem::NotFinite) {
+      error(n, what + " must be a finite number, got '" + s + "'");
+      return std::nullopt;
+    }
+    if (p != NumberProblem::None) {
+      error(n, what + " must be a number, got '" + s + "'" + number_hint(p));
       return std::nullopt;
     }
     return v;
@@ -113,7 +106,7 @@ struct Reader {
   // A flow or block sequence of `min`..`max` integers in [0, 255].
   std::optional<std::vector<long>> bytes(const YAML::Node& n, std::size_t min, std::size_t max, const std::string& what) {
     if (!n.IsSequence() || n.size() < min || n.size() > max) {
-      error(n.Mark(), what + " must be a list of " + std::to_string(min) +
+      error(n, what + " must be a list of " + std::to_string(min) +
                           (min == max ? "" : " or " + std::to_string(max)) + " integers");
       return std::nullopt;
     }
@@ -129,7 +122,7 @@ struct Reader {
   template <typename F>
   void each(const YAML::Node& n, const std::string& what, F&& f) {
     if (!n.IsSequence()) {
-      error(n.Mark(), what + " must be a list");
+      error(n, what + " must be a list");
       return;
     }
     for (const auto& item : n) f(item);
@@ -155,7 +148,7 @@ struct Reader {
           auto v = bytes(r, 2, 2, std::string("box range ") + chan[k]);
           if (!v) continue;
           if ((*v)[0] > (*v)[1]) {
-            error(r.Mark(), std::string("box range ") + chan[k] + " [" + std::to_string((*v)[0]) + ", " +
+            error(r, std::string("box range ") + chan[k] + " [" + std::to_string((*v)[0]) + ", " +
                                 std::to_string((*v)[1]) + "] is empty (min > max)");
             continue;
           }
@@ -171,7 +164,7 @@ struct Reader {
           ColourSample cs{{static_cast<std::uint8_t>((*v)[0]), static_cast<std::uint8_t>((*v)[1]),
                            static_cast<std::uint8_t>((*v)[2])},
                           v->size() == 4 ? static_cast<std::uint32_t>((*v)[3]) : 1u};
-          if (cs.count == 0) error(s.Mark(), "yuv sample count must be positive");
+          if (cs.count == 0) error(s, "yuv sample count must be positive");
           c.samples.push_back(cs);
         }
       });
@@ -195,11 +188,11 @@ struct Reader {
     if (!check_map(n, "detector", allowed)) return;
     if (const auto& s = n["subsample"]) {
       if (!s.IsSequence() || s.size() != 2) {
-        error(s.Mark(), "subsample must be [step_x, step_y]");
+        error(s, "subsample must be [step_x, step_y]");
       } else {
         const auto sx = integer(s[0], 1, 8, "subsample step_x");
         const auto sy = integer(s[1], 1, 8, "subsample step_y");
-        if (sx && *sx != 1 && *sx % 2 != 0) error(s[0].Mark(), "subsample step_x must be 1 or even (YUYV pixel pairs)");
+        if (sx && *sx != 1 && *sx % 2 != 0) error(s[0], "subsample step_x must be 1 or even (YUYV pixel pairs)");
         if (sx) p.step_x = static_cast<int>(*sx);
         if (sy) p.step_y = static_cast<int>(*sy);
       }
@@ -219,67 +212,50 @@ struct Reader {
 
 }  // namespace
 
-bool parse_calibration_node(const YAML::Node& root, const std::string& file_name,
-                            const std::set<std::string>& extra_keys, bool classes_required, ColourCalibration& cal,
-                            Diagnostics& diags) {
-  Reader rd{file_name, diags};
+bool parse_calibration_node(const YAML::Node& root, YamlReader& r, const std::set<std::string>& extra_keys,
+                            bool classes_required, ColourCalibration& cal) {
+  Reader rd{r};
   std::set<std::string> keys = {"version", "classes", "detector"};
   keys.insert(extra_keys.begin(), extra_keys.end());
   if (!rd.check_map(root, extra_keys.empty() ? "calibration" : "file", keys)) return false;
   if (const auto& v = root["version"]) rd.integer(v, 1, 1, "version");
   const auto& classes = root["classes"];
   if (!classes) {
-    if (classes_required) rd.error(root.Mark(), "missing key 'classes'");
+    if (classes_required) rd.error(root, "missing key 'classes'");
   } else if (!classes.IsMap()) {
-    rd.error(classes.Mark(), "classes must be a mapping of class name to colours");
+    rd.error(classes, "classes must be a mapping of class name to colours");
   } else {
     std::set<std::string> seen;
-    for (const auto& kv : classes) {
-      const std::string cname = kv.first.Scalar();
+    each_entry(classes, [&](const std::string& cname, const YAML::Node& key, const YAML::Node& value) {
       const auto cls = parse_colour_class(cname);
       if (!cls) {
-        rd.error(kv.first.Mark(), "unknown colour class '" + cname +
-                                      "' (expected orange, green, white, yellow, blue or none)");
-        continue;
+        rd.error(key, "unknown colour class '" + cname + "' (expected orange, green, white, yellow, blue or none)");
+        return;
       }
       if (!seen.insert(std::string(name(*cls))).second) {
-        rd.error(kv.first.Mark(), "colour class '" + cname + "' defined twice");
-        continue;
+        rd.error(key, "colour class '" + cname + "' defined twice");
+        return;
       }
-      rd.parse_class(kv.second, cname, cal.classes[index(*cls)]);
-    }
+      rd.parse_class(value, cname, cal.classes[index(*cls)]);
+    });
   }
   if (const auto& d = root["detector"]) rd.parse_detector(d, cal.detector);
-  return rd.ok;
+  return rd.ok && !r.failed();
 }
 
-std::optional<ColourCalibration> parse_calibration(const std::string& yaml_text, const std::string& file_name,
-                                                   Diagnostics& diags) {
+Result<ColourCalibration> parse_calibration(const std::string& yaml_text, const std::string& file_name) {
+  YamlReader r(file_name);
+  const YAML::Node root = r.parse(yaml_text);
+  if (!root) return Result<ColourCalibration>::failure(std::move(r.diagnostics()));
+  if (root.IsNull()) return Result<ColourCalibration>::failure(error_at({file_name, 0, 0}, "empty calibration file"));
   ColourCalibration cal;
   cal.source = file_name;
-  try {
-    const YAML::Node root = YAML::Load(yaml_text);
-    if (!root || root.IsNull()) {
-      diags.push_back({file_name, 0, 0, "empty calibration file"});
-      return std::nullopt;
-    }
-    if (!parse_calibration_node(root, file_name, {}, true, cal, diags)) return std::nullopt;
-  } catch (const YAML::Exception& e) {
-    diags.push_back({file_name, e.mark.line + 1, e.mark.column + 1, e.msg});
-    return std::nullopt;
-  }
-  return cal;
+  parse_calibration_node(root, r, {}, true, cal);
+  return r.result(std::move(cal));
 }
 
-std::optional<ColourCalibration> load_calibration_file(const std::string& path, Diagnostics& diags) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diags.push_back({path, 0, 0, "cannot open calibration file"});
-    return std::nullopt;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_calibration(ss.str(), path, diags);
+Result<ColourCalibration> load_calibration_file(const std::string& path) {
+  return load_user_file(path, parse_calibration, "cannot open calibration file");
 }
 
 std::string format_calibration(const ColourCalibration& cal, const std::string& header_comment) {

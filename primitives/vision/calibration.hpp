@@ -10,13 +10,16 @@
 #include <string>
 #include <vector>
 
+#include "engine/files/result.hpp"
 #include "primitives/vision/colour_class.hpp"
 #include "primitives/vision/detector_params.hpp"
-#include "primitives/vision/diagnostic.hpp"
 #include "primitives/vision/image.hpp"
 
 namespace YAML {
 class Node;
+}
+namespace activa {
+class YamlReader;
 }
 
 namespace activa::perception {
@@ -44,17 +47,15 @@ struct ColourCalibration {
   DetectorParams detector;
 };
 
-// Parse a calibration. Never throws: on failure returns nullopt and appends to `diags`.
-std::optional<ColourCalibration> parse_calibration(const std::string& yaml_text, const std::string& file_name,
-                                                   Diagnostics& diags);
-std::optional<ColourCalibration> load_calibration_file(const std::string& path, Diagnostics& diags);
+// Parse a calibration. Never throws: every problem comes back as a diagnostic.
+Result<ColourCalibration> parse_calibration(const std::string& yaml_text, const std::string& file_name);
+Result<ColourCalibration> load_calibration_file(const std::string& path);
 
 // The same on an already loaded YAML mapping, for files that embed calibration sections
 // (annotation files): `extra_keys` are allowed besides version/classes/detector. Returns false
-// (diagnostics appended) on any error.
-bool parse_calibration_node(const YAML::Node& root, const std::string& file_name,
-                            const std::set<std::string>& extra_keys, bool classes_required, ColourCalibration& cal,
-                            Diagnostics& diags);
+// (diagnostics in `reader`) on any error.
+bool parse_calibration_node(const YAML::Node& root, YamlReader& reader, const std::set<std::string>& extra_keys,
+                            bool classes_required, ColourCalibration& cal);
 
 // Writes a calibration in the same format (used by calibrate_from_annotations).
 std::string format_calibration(const ColourCalibration& cal, const std::string& header_comment);

@@ -4,11 +4,10 @@ namespace activa::perception {
 
 Vision::Vision() = default;
 
-bool Vision::load_calibration(const std::string& path, Diagnostics& diags) {
-  auto cal = load_calibration_file(path, diags);
-  if (!cal) return false;
-  set_calibration(*cal);
-  return true;
+Diagnostics Vision::load_calibration(const std::string& path) {
+  auto cal = load_calibration_file(path);
+  if (cal) set_calibration(*cal.value);
+  return std::move(cal.diagnostics);
 }
 
 ColourTableStats Vision::set_calibration(const ColourCalibration& cal) {

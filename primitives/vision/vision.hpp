@@ -22,9 +22,9 @@ class Vision {
  public:
   Vision();  // an empty table: nothing is classified until a calibration is set
 
-  // Loads and applies a calibration file. On failure the previous calibration stays in use,
-  // the diagnostics say why, and false is returned.
-  bool load_calibration(const std::string& path, Diagnostics& diags);
+  // Loads and applies a calibration file. On failure the previous calibration stays in use
+  // and the diagnostics say why (empty: applied).
+  Diagnostics load_calibration(const std::string& path);
   ColourTableStats set_calibration(const ColourCalibration& cal);
 
   // Processes one YUYV frame. Bad input (null, odd width, wrong byte count) gives a result

@@ -65,8 +65,10 @@ TEST(BadFiles, EachReportsItsFindingAtTheRightPlace) {
 TEST(BadFiles, EveryFileInTheFolderHasAnExpectation) {
   std::set<std::string> covered;
   for (const auto& c : cases()) covered.insert(c.files.begin(), c.files.end());
-  for (const auto& e : std::filesystem::directory_iterator(data_file("bad")))
+  for (const auto& e : std::filesystem::directory_iterator(data_file("bad"))) {
+    if (e.is_directory()) continue;  // the other kinds of file: user_files_test.cpp
     EXPECT_TRUE(covered.count(e.path().filename().string())) << e.path() << " is not in the table";
+  }
 }
 
 TEST(BadFiles, AllFindingsOfAFileAreReportedNotJustTheFirst) {

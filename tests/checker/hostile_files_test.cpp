@@ -63,12 +63,19 @@ const std::vector<Case>& cases() {
        "component: Q\ninitial: A\nstates:\n  A:\n    activate: {CheckSensor: {}}\n    transitions:\n      - {to: A, when: \"" +
            many_or_terms(8000) + "\"}\n",
        "7:23", "states.A.transitions[0].when is longer than 4096 characters (the limit)"},
+      {"20000 empty states", [] {
+         std::string s = "component: Many\ninitial: S0\nstates:\n";
+         for (int i = 0; i < 20000; ++i) s += "  S" + std::to_string(i) + ": {}\n";
+         return s;
+       }(),
+       "4:3", "states has more than 1000 entries (the limit)"},
+      // Two YAML nodes a state: the YAML layer stops reading at its node limit, before any tree.
       {"80000 empty states", [] {
          std::string s = "component: Many\ninitial: S0\nstates:\n";
          for (int i = 0; i < 80000; ++i) s += "  S" + std::to_string(i) + ": {}\n";
          return s;
        }(),
-       "4:3", "states has more than 1000 entries (the limit)"},
+       "50000:11", "more than 100000 YAML nodes (the limit of one file)"},
   };
   return c;
 }

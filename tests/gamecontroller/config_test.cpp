@@ -10,12 +10,6 @@ namespace {
 
 namespace gc = gamecontroller;
 
-std::string all(const std::vector<std::string>& errors) {
-  std::string s;
-  for (const auto& e : errors) s += e + "\n";
-  return s;
-}
-
 TEST(PlayerConfig, TheShippedFileLoads) {
   const auto c = gc::load_player_config(gc::default_player_config_path());
   ASSERT_TRUE(c.ok()) << c.message();
@@ -40,7 +34,7 @@ TEST(PlayerConfig, EveryMistakeIsReportedWithItsPlace) {
   const auto c = gc::parse_player_config(
       "player_number: 21\nteam_number: 0\nteam: 3\ngamecontroller: {address: localhost, port: 70000}\n", "p.yaml");
   EXPECT_FALSE(c.ok());
-  const std::string e = all(c.errors);
+  const std::string e = c.message();
   EXPECT_NE(e.find("p.yaml:1:16: error: player_number must be 1..20"), std::string::npos) << e;
   EXPECT_NE(e.find("p.yaml:2:14: error: team_number must be 1..254"), std::string::npos) << e;
   EXPECT_NE(e.find("p.yaml:3:1: error: unknown key 'team'"), std::string::npos) << e;
@@ -49,6 +43,29 @@ TEST(PlayerConfig, EveryMistakeIsReportedWithItsPlace) {
   EXPECT_FALSE(gc::parse_player_config("player_number: 2\n", "p.yaml").ok()) << "team_number is required";
   EXPECT_FALSE(gc::parse_player_config("[1, 2", "p.yaml").ok());
   EXPECT_FALSE(gc::load_player_config("/nonexistent/player.yaml").ok());
+}
+
+TEST(PlayerConfig, ReadThroughTheYamlLayerOfEveryUserFile) {
+  // An unknown key anywhere, with the keys it could have been.
+  const auto typo = gc::parse_player_config("player_number: 2\nteam_number: 5\ngamecontroller:\n  adress: 10.0.0.1\n", "p.yaml");
+  EXPECT_FALSE(typo.ok());
+  EXPECT_EQ(typo.message(),
+            "p.yaml:4:3: error: unknown key 'adress' in gamecontroller (expected one of: address, port, return_port)\n");
+  // Numbers decimal only, each key once, no anchors.
+  const auto hex = gc::parse_player_config("player_number: 0x2\nteam_number: 5\n", "p.yaml");
+  EXPECT_EQ(hex.message(),
+            "p.yaml:1:16: error: 'player_number' must be an integer (write numbers in decimal: 0x, 0o and 0b are not read)\n");
+  const auto twice = gc::parse_player_config("player_number: 2\nteam_number: 5\nplayer_number: 3\n", "p.yaml");
+  EXPECT_EQ(twice.message(), "p.yaml:3:1: error: duplicate key 'player_number' (first at line 1)\n");
+  const auto anchor = gc::parse_player_config("player_number: &n 2\nteam_number: *n\n", "p.yaml");
+  EXPECT_FALSE(anchor.ok());
+  EXPECT_EQ(anchor.message().rfind("p.yaml:1:", 0), 0u) << anchor.message();
+  EXPECT_NE(anchor.message().find(": error: YAML anchors (&name) are not allowed"), std::string::npos) << anchor.message();
+  const auto list = gc::parse_player_config("- 1\n- 2\n", "p.yaml");
+  EXPECT_EQ(list.message(), "p.yaml:1:1: error: a player config must be a map (player_number, team_number, gamecontroller)\n");
+  // The file itself: one clean line, no position.
+  EXPECT_EQ(gc::load_player_config("/nonexistent/player.yaml").message(),
+            "/nonexistent/player.yaml: error: cannot open player config\n");
 }
 
 TEST(GameScript, AScenarioScriptsTheGame) {
@@ -93,7 +110,7 @@ TEST(GameScript, EveryMistakeIsReportedWithItsPlace) {
       "    - {t: 60, goal: everyone}\n",
       "s.yaml");
   EXPECT_FALSE(s.ok());
-  const std::string e = all(s.errors);
+  const std::string e = s.message();
   EXPECT_NE(e.find("s.yaml:2:3: error: unknown key 'ready'"), std::string::npos) << e;
   EXPECT_NE(e.find("s.yaml:3:10: error: set_s must not be negative"), std::string::npos) << e;
   EXPECT_NE(e.find("s.yaml:4:12: error: kickoff must be ours or theirs"), std::string::npos) << e;
@@ -101,6 +118,32 @@ TEST(GameScript, EveryMistakeIsReportedWithItsPlace) {
   EXPECT_NE(e.find("s.yaml:7:7: error: a game event needs exactly one of penalise, goal, state"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown state 'halftime'"), std::string::npos) << e;
   EXPECT_NE(e.find("goal must be ours or theirs, found 'everyone'"), std::string::npos) << e;
+}
+
+TEST(GameScript, ReadThroughTheYamlLayerOfEveryUserFile) {
+  // Unknown keys in a game event and in its penalty, each at its place and named with its map.
+  const auto s = platform::parse_scenario(
+      "game:\n"
+      "  events:\n"
+      "    - {t: 5, goal: ours, when: 3}\n"
+      "    - {t: 9, penalise: {penalty: pushing, sec: 30}}\n",
+      "s.yaml");
+  EXPECT_FALSE(s.ok());
+  EXPECT_EQ(s.message(),
+            "s.yaml:3:26: error: unknown key 'when' in a game event (expected one of: t, penalise, goal, state)\n"
+            "s.yaml:4:43: error: unknown key 'sec' in penalise (expected one of: penalty, secs)\n");
+  // Numbers decimal and finite; a duplicate key in the section.
+  const auto hex = platform::parse_scenario("game:\n  ready_s: 0x2d\n  half_s: .inf\n", "s.yaml");
+  EXPECT_EQ(hex.message(),
+            "s.yaml:2:12: error: expected a number, found '0x2d' (write numbers in decimal: 0x, 0o and 0b are not read)\n"
+            "s.yaml:3:11: error: expected a finite number, found '.inf'\n");
+  const auto twice = platform::parse_scenario("game:\n  half_s: 300\n  half_s: 200\n", "s.yaml");
+  EXPECT_EQ(twice.message(), "s.yaml:3:3: error: duplicate key 'half_s' (first at line 2)\n");
+  // The event's line is the 1-based line of the file.
+  const auto lines = platform::parse_scenario("duration: 5\ngame:\n  events:\n    - {t: 1, goal: ours}\n", "s.yaml");
+  ASSERT_TRUE(lines.ok()) << lines.message();
+  ASSERT_EQ(lines.value->game->events.size(), 1u);
+  EXPECT_EQ(lines.value->game->events[0].line, 4);
 }
 
 }  // namespace

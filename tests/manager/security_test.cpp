@@ -73,11 +73,16 @@ TEST(ManagerSecurity, TokensAreComparedWholly) {
 
 TEST(ManagerSecurity, ATokenFile) {
   TempDir d;
-  std::string error;
-  EXPECT_EQ(manager::read_token_file(d.write("t", "  0123456789abcdefXYZ \n"), error).value_or(""), "0123456789abcdefXYZ");
-  EXPECT_FALSE(manager::read_token_file(d.write("short", "abc\n"), error));
-  EXPECT_NE(error.find("16"), std::string::npos);
-  EXPECT_FALSE(manager::read_token_file(d.file("missing"), error));
+  const auto good = manager::read_token_file(d.write("t", "  0123456789abcdefXYZ \n"));
+  ASSERT_TRUE(good.ok()) << good.message();
+  EXPECT_EQ(*good, "0123456789abcdefXYZ");
+  const std::string short_file = d.write("short", "abc\n");
+  const auto short_token = manager::read_token_file(short_file);
+  EXPECT_FALSE(short_token);
+  EXPECT_EQ(short_token.message(), short_file + ":1:1: error: the manager token must be at least 16 characters\n");
+  const auto missing = manager::read_token_file(d.file("missing"));
+  EXPECT_FALSE(missing);
+  EXPECT_EQ(missing.message(), d.file("missing") + ": error: cannot read the manager token\n");
 }
 
 TEST(ManagerSecurity, ABodyOverOneMebibyteIs413AndChangesNothing) {

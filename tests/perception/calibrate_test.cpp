@@ -32,9 +32,10 @@ class Calibrate : public ::testing::Test {
     return p.string();
   }
   std::string first_error(const std::string& text) {
-    Diagnostics d;
     const auto path = write(text);
-    EXPECT_FALSE(calibrate_from_annotations(path, "", d));
+    const auto r = calibrate_from_annotations(path, "");
+    EXPECT_FALSE(r);
+    const Diagnostics& d = r.diagnostics;
     if (d.empty()) return "";
     std::string s = d[0].str();
     return s.substr(s.find("a.yaml"));
@@ -45,14 +46,13 @@ class Calibrate : public ::testing::Test {
 const char* kHead = "size: [64, 48]\nregions:\n";
 
 TEST_F(Calibrate, SamplesEveryPixelOfTheRegions) {
-  Diagnostics d;
   const auto rep = calibrate_from_annotations(write(std::string(kHead) +
                                                     "  - {frame: f.yuyv, class: orange, box: [10, 10, 19, 19]}\n"
                                                     "  - {frame: f.yuyv, class: green, box: [0, 30, 63, 47]}\n"
                                                     "  - {frame: f.yuyv, class: blue, polygon: [[40, 0], [45, 0], [45, 30], [40, 30]]}\n"
                                                     "  - {frame: f.yuyv, class: orange, ellipse: [10, 10, 19, 19]}\n"),
-                                              "", d);
-  ASSERT_TRUE(rep) << d[0].str();
+                                              "");
+  ASSERT_TRUE(rep) << rep.message();
   EXPECT_EQ(rep->frames, 1);
   EXPECT_EQ(rep->regions[index(ColourClass::Orange)], 2);
   EXPECT_EQ(rep->pixels[index(ColourClass::Green)], 64 * 18);
@@ -66,16 +66,15 @@ TEST_F(Calibrate, SamplesEveryPixelOfTheRegions) {
   EXPECT_EQ(t.classify(o.y, o.u, o.v), ColourClass::Orange);
   EXPECT_EQ(t.classify(g.y, g.u, g.v), ColourClass::Green);
   // And it round-trips through the file format.
-  auto again = parse_calibration(format_calibration(rep->calibration, "test"), "x.yaml", d);
+  auto again = parse_calibration(format_calibration(rep->calibration, "test"), "x.yaml");
   ASSERT_TRUE(again);
 }
 
 TEST_F(Calibrate, OverlappingClassesAreReported) {
-  Diagnostics d;
   const auto rep = calibrate_from_annotations(write(std::string(kHead) +
                                                     "  - {frame: f.yuyv, class: orange, box: [10, 10, 19, 19]}\n"
                                                     "  - {frame: f.yuyv, class: yellow, box: [12, 12, 15, 15]}\n"),
-                                              "", d);
+                                              "");
   ASSERT_TRUE(rep);
   EXPECT_GT(rep->table.contested_total, 0);
   EXPECT_GT(rep->table.contested[index(ColourClass::Yellow)], 0);
@@ -122,8 +121,9 @@ TEST_F(Calibrate, NoRegions) {
 }
 
 TEST_F(Calibrate, MissingAnnotationFile) {
-  Diagnostics d;
-  EXPECT_FALSE(calibrate_from_annotations((dir / "none.yaml").string(), "", d));
+  const auto r = calibrate_from_annotations((dir / "none.yaml").string(), "");
+  EXPECT_FALSE(r);
+  const Diagnostics& d = r.diagnostics;
   ASSERT_EQ(d.size(), 1u);
   EXPECT_NE(d[0].str().find("cannot open annotation file"), std::string::npos);
 }

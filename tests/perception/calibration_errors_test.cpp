@@ -8,10 +8,9 @@ namespace activa::perception {
 namespace {
 
 std::string first_error(const std::string& text) {
-  Diagnostics d;
-  auto cal = parse_calibration(text, "cal.yaml", d);
+  auto cal = parse_calibration(text, "cal.yaml");
   EXPECT_FALSE(cal);
-  return d.empty() ? "" : d.front().str();
+  return cal.diagnostics.empty() ? "" : cal.diagnostics.front().str();
 }
 
 TEST(CalibrationErrors, UnknownClassWithPosition) {
@@ -41,7 +40,7 @@ TEST(CalibrationErrors, UnknownKey) {
 
 TEST(CalibrationErrors, DuplicateKeyIsNotSilentlyIgnored) {
   EXPECT_EQ(first_error("classes:\n  white:\n    radius: 3\n    radius: 4\n"),
-            "cal.yaml:4:5: error: duplicate key 'radius' in class 'white'");
+            "cal.yaml:4:5: error: duplicate key 'radius' (first at line 3)");
 }
 
 TEST(CalibrationErrors, DuplicateClassThroughAlias) {
@@ -72,26 +71,27 @@ TEST(CalibrationErrors, DetectorParameter) {
 }
 
 TEST(CalibrationErrors, MissingFile) {
-  Diagnostics d;
-  EXPECT_FALSE(load_calibration_file("/nonexistent/cal.yaml", d));
+  const auto cal = load_calibration_file("/nonexistent/cal.yaml");
+  EXPECT_FALSE(cal);
+  const Diagnostics& d = cal.diagnostics;
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].str(), "/nonexistent/cal.yaml: error: cannot open calibration file");
 }
 
 TEST(CalibrationErrors, AllErrorsReportedNotJustTheFirst) {
-  Diagnostics d;
-  EXPECT_FALSE(parse_calibration("classes:\n  orange:\n    radius: -1\n  green:\n    min_count: x\n", "c.yaml", d));
+  const auto cal = parse_calibration("classes:\n  orange:\n    radius: -1\n  green:\n    min_count: x\n", "c.yaml");
+  EXPECT_FALSE(cal);
+  const Diagnostics& d = cal.diagnostics;
   ASSERT_EQ(d.size(), 2u);
-  EXPECT_EQ(d[0].line, 3);
-  EXPECT_EQ(d[1].line, 5);
+  EXPECT_EQ(d[0].where.line, 3);
+  EXPECT_EQ(d[1].where.line, 5);
 }
 
 TEST(CalibrationErrors, VisionKeepsThePreviousCalibrationOnABadFile) {
   Vision v;
-  Diagnostics d;
-  ASSERT_TRUE(v.load_calibration(std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration/sim.yaml", d));
+  ASSERT_TRUE(v.load_calibration(std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration/sim.yaml").empty());
   const auto before = v.table().classify(146, 45, 205);
-  EXPECT_FALSE(v.load_calibration("/nonexistent.yaml", d));
+  EXPECT_FALSE(v.load_calibration("/nonexistent.yaml").empty());
   EXPECT_EQ(v.table().classify(146, 45, 205), before);
   EXPECT_EQ(before, ColourClass::Orange);
 }
@@ -102,22 +102,22 @@ TEST(CalibrationErrors, GarbageNeverCrashes) {
                          "\t\tclasses:", "classes:\n  orange:\n    boxes: [{y: [1, 2, 3]}]\n", "detector: 5\nclasses: {}\n",
                          "classes: {}\ndetector: {subsample: [0, 99]}\n", "classes: {}\ndetector: {ball_min_density: 1e}\n"};
   for (const char* t : texts) {
-    Diagnostics d;
-    EXPECT_FALSE(parse_calibration(t, "g.yaml", d)) << t;
+    const auto cal = parse_calibration(t, "g.yaml");
+    EXPECT_FALSE(cal) << t;
+    const Diagnostics& d = cal.diagnostics;
     ASSERT_FALSE(d.empty()) << t;
     EXPECT_EQ(d[0].str().rfind("g.yaml", 0), 0u) << d[0].str();
   }
 }
 
 TEST(Calibration, FormatRoundTrips) {
-  Diagnostics d;
   auto cal = parse_calibration(
       "classes:\n  orange:\n    radius: 5\n    boxes: [{y: [1, 2], u: [3, 4], v: [5, 6]}]\n    yuv: [[1, 2, 3, 4]]\n"
       "detector:\n  subsample: [2, 1]\n  ball_min_pixels: 7\n",
-      "a.yaml", d);
+      "a.yaml");
   ASSERT_TRUE(cal);
-  auto again = parse_calibration(format_calibration(*cal, "header"), "b.yaml", d);
-  ASSERT_TRUE(again) << d[0].str();
+  auto again = parse_calibration(format_calibration(*cal, "header"), "b.yaml");
+  ASSERT_TRUE(again) << again.message();
   const auto& o = again->classes[index(ColourClass::Orange)];
   EXPECT_EQ(o.radius, 5);
   ASSERT_EQ(o.boxes.size(), 1u);

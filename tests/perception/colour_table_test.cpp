@@ -13,9 +13,8 @@ namespace activa::perception {
 namespace {
 
 ColourCalibration parse_ok(const std::string& text) {
-  Diagnostics d;
-  auto cal = parse_calibration(text, "t.yaml", d);
-  EXPECT_TRUE(cal) << (d.empty() ? "" : d[0].str());
+  auto cal = parse_calibration(text, "t.yaml");
+  EXPECT_TRUE(cal) << cal.message();
   return cal ? *cal : ColourCalibration{};
 }
 
@@ -62,9 +61,8 @@ TEST(ColourTable, MinCountDropsRareSamples) {
 }
 
 TEST(ColourTable, SimCalibrationClassifiesTheNominalColours) {
-  Diagnostics d;
-  auto cal = load_calibration_file(testing::sim_calibration(), d);
-  ASSERT_TRUE(cal) << d[0].str();
+  auto cal = load_calibration_file(testing::sim_calibration());
+  ASSERT_TRUE(cal) << cal.message();
   ColourTable t;
   t.build(*cal);
   auto cls = [&](Yuv c) { return t.classify(c.y, c.u, c.v); };
@@ -91,8 +89,7 @@ TEST(ColourTable, SimCalibrationMatchesThePlatformColours) {
   }
   const YAML::Node& colours = root["colours"];
   if (!colours) GTEST_SKIP() << cfg << " has no colours";
-  Diagnostics d;
-  auto cal = load_calibration_file(testing::sim_calibration(), d);
+  auto cal = load_calibration_file(testing::sim_calibration());
   ASSERT_TRUE(cal);
   ColourTable t;
   t.build(*cal);
@@ -123,8 +120,7 @@ TEST(ColourTable, SimCalibrationMatchesThePlatformColours) {
 
 TEST(ColourTable, BuildsWithinFiftyMilliseconds) {
   ACTIVA_SKIP_UNLESS_TIMING_BUILD();
-  Diagnostics d;
-  auto cal = load_calibration_file(testing::sim_calibration(), d);
+  auto cal = load_calibration_file(testing::sim_calibration());
   ASSERT_TRUE(cal);
   ColourTable t;
   t.build(*cal);  // warm the buffers

@@ -13,8 +13,7 @@ using testing::SyntheticImage;
 struct DetectorTest : ::testing::Test {
   Vision vision;
   void SetUp() override {
-    Diagnostics d;
-    ASSERT_TRUE(vision.load_calibration(testing::sim_calibration(), d));
+    ASSERT_TRUE(vision.load_calibration(testing::sim_calibration()).empty());
   }
   static SyntheticImage field(int w = 640, int h = 480, int horizon = 160) {
     SyntheticImage img(w, h, testing::sky());

@@ -15,8 +15,7 @@ struct HorizonTest : ::testing::Test {
   Horizon hz;
   DetectorParams p;
   void SetUp() override {
-    Diagnostics d;
-    auto cal = load_calibration_file(testing::sim_calibration(), d);
+    auto cal = load_calibration_file(testing::sim_calibration());
     ASSERT_TRUE(cal);
     table.build(*cal);
   }

@@ -36,15 +36,15 @@ class Nao2009 : public ::testing::Test {
  protected:
   void SetUp() override {
     ACTIVA_SKIP_WITHOUT_DATASET();
-    Diagnostics d;
-    ASSERT_TRUE(vision.load_calibration(kLab, d)) << (d.empty() ? "" : d[0].str());
+    const Diagnostics d = vision.load_calibration(kLab);
+    ASSERT_TRUE(d.empty()) << to_text(d);
     index = test::read_index();
     labels = test::read_labels();
   }
   const Detections& run(const std::string& frame) {
-    std::string err;
-    image = platform::read_frame_file(test::frame_path(frame), 640, 240, err);
-    EXPECT_TRUE(image) << err;
+    auto read = platform::read_frame_file(test::frame_path(frame), 640, 240);
+    EXPECT_TRUE(read.ok()) << read.message();
+    image = std::move(read.value);
     static const std::vector<std::uint8_t> none;
     const auto& bytes = image ? image->yuyv : none;
     return vision.process(bytes.data(), bytes.size(), 640, 240, Stimulus::Everything);
@@ -133,12 +133,11 @@ TEST_F(Nao2009, EvalSplitIsReportedNotTuned) {
 }
 
 TEST_F(Nao2009, CalibrationFileIsReproducibleFromTheDevAnnotations) {
-  Diagnostics d;
-  const auto rep = calibrate_from_annotations(kAnnotations, "", d);
-  ASSERT_TRUE(rep) << (d.empty() ? "" : d[0].str());
+  const auto rep = calibrate_from_annotations(kAnnotations, "");
+  ASSERT_TRUE(rep) << rep.message();
   std::cout << format_report(*rep);
   // Same samples as the shipped file: it was generated from these annotations.
-  const auto shipped = load_calibration_file(kLab, d);
+  const auto shipped = load_calibration_file(kLab);
   ASSERT_TRUE(shipped);
   for (int c = 0; c < kColourClassCount; ++c)
     EXPECT_EQ(rep->calibration.classes[c].samples.size(), shipped->classes[c].samples.size()) << kColourClassNames[c];
@@ -174,12 +173,10 @@ TEST(KouretesYellowGoal, CalibratedFromItselfFindsTheGoalAndBothBalls) {
   const std::string png = kData + "/previews/kouretes_yellow_goal.png";
   if (!fs::exists(png)) GTEST_SKIP() << "shared dataset not found at " << kData << ": skipping";
   Vision v;
-  Diagnostics d;
-  ASSERT_TRUE(v.load_calibration(
-      std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration/kouretes_yellow.yaml", d));
-  std::string err;
-  const auto img = platform::read_frame_file(png, 0, 0, err);
-  ASSERT_TRUE(img) << err;
+  ASSERT_TRUE(v.load_calibration(std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration/kouretes_yellow.yaml")
+                  .empty());
+  const auto img = platform::read_frame_file(png, 0, 0);
+  ASSERT_TRUE(img) << img.message();
   const Detections& det = v.process(img->yuyv.data(), img->yuyv.size(), img->width, img->height, Stimulus::Everything);
   ASSERT_TRUE(det.yellow_goal.visible);
   EXPECT_TRUE(det.yellow_goal.posts_visible);

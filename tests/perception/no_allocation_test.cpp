@@ -32,8 +32,7 @@ namespace {
 
 TEST(NoAllocation, ProcessDoesNotAllocateOnceWarm) {
   Vision v;
-  Diagnostics d;
-  ASSERT_TRUE(v.load_calibration(testing::sim_calibration(), d));
+  ASSERT_TRUE(v.load_calibration(testing::sim_calibration()).empty());
   testing::SyntheticImage img(640, 480, testing::sky());
   img.rect(0, 150, 639, 479, testing::green());
   img.disc(300, 300, 20, testing::orange());

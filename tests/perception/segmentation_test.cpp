@@ -12,8 +12,7 @@ struct Fixture : ::testing::Test {
   ColourTable table;
   Segmenter seg;
   void SetUp() override {
-    Diagnostics d;
-    auto cal = load_calibration_file(testing::sim_calibration(), d);
+    auto cal = load_calibration_file(testing::sim_calibration());
     ASSERT_TRUE(cal);
     table.build(*cal);
   }

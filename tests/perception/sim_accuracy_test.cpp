@@ -31,9 +31,7 @@ class SimAccuracy : public ::testing::Test {
     sim->add_robot(Eigen::Vector3d(-1.2, -0.6, 0.5), platform::sim::Team::Red);
     sim->add_robot(Eigen::Vector3d(0.3, 1.1, -1.0), platform::sim::Team::Blue);
     sim->add_robot(Eigen::Vector3d(2.2, -0.3, 3.0), platform::sim::Team::Blue);
-    Diagnostics d;
-    ASSERT_TRUE(vision.load_calibration(
-        std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration/sim.yaml", d));
+    ASSERT_TRUE(vision.load_calibration(std::string(ACTIVA_SOURCE_DIR) + "/primitives/vision/calibration/sim.yaml").empty());
   }
 
   // Renders what camera `cam` sees with the robot at `pose` (x, y, theta) and the head at

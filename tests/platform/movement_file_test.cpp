@@ -10,19 +10,19 @@ namespace activa::platform {
 namespace {
 using namespace testing;
 
-MovementParse parse(const std::string& text) { return parse_movement(text, "m.mov", default_setup().robot.joints); }
+Result<JointSequence> parse(const std::string& text) { return parse_movement(text, "m.mov", default_setup().robot.joints); }
 
 void expect_error(const std::string& text, const std::string& where_and_what) {
-  const MovementParse p = parse(text);
+  const Result<JointSequence> p = parse(text);
   EXPECT_FALSE(p.ok());
-  ASSERT_FALSE(p.errors.empty()) << text;
-  EXPECT_EQ(p.errors.front().rfind(where_and_what, 0), 0u) << "got: " << p.errors.front();
+  ASSERT_FALSE(p.diagnostics.empty()) << text;
+  EXPECT_EQ(p.diagnostics.front().str().rfind(where_and_what, 0), 0u) << "got: " << p.diagnostics.front().str();
 }
 
 TEST(MovementFile, ParsesDegreesToRadians) {
-  const MovementParse p = parse("look\nHeadYaw HeadPitch\n0 90\n-10\n0.5 1.0\n0.8\n");
-  ASSERT_TRUE(p.ok()) << p.errors.front();
-  const JointSequence& s = *p.sequence;
+  const Result<JointSequence> p = parse("look\nHeadYaw HeadPitch\n0 90\n-10\n0.5 1.0\n0.8\n");
+  ASSERT_TRUE(p.ok()) << p.message();
+  const JointSequence& s = *p.value;
   EXPECT_EQ(s.name, "look");
   ASSERT_EQ(s.joints.size(), 2u);
   EXPECT_NEAR(s.angles[0][1], 90 * kDeg, 1e-12);
@@ -80,13 +80,13 @@ TEST(MovementFile, CommentsAndBlankLinesKeepLineNumbers) {
 }
 
 TEST(MovementFile, ReportsEveryErrorNotOnlyTheFirst) {
-  const MovementParse p = parse("kick\nHeadYaw HeadPitch\n0 a\n0 99\n1 2\n2 1\n");
-  EXPECT_EQ(p.errors.size(), 3u);
+  const Result<JointSequence> p = parse("kick\nHeadYaw HeadPitch\n0 a\n0 99\n1 2\n2 1\n");
+  EXPECT_EQ(p.diagnostics.size(), 3u);
 }
 
 TEST(MovementFile, GarbageNeverCrashes) {
   for (const char* t : {"\x01\x02\x03", "a\nb c d\n\n\n", "x\nHeadYaw\n1e999\n1\n", "x\nHeadYaw\nnan\n1\n", "\n\n\r\n"}) {
-    const MovementParse p = parse(t);
+    const Result<JointSequence> p = parse(t);
     EXPECT_FALSE(p.ok());
   }
 }
@@ -96,12 +96,12 @@ TEST(MovementFile, AllShippedMotionsParseAndRoundTrip) {
   int n = 0;
   for (const auto& e : std::filesystem::directory_iterator(motions_dir())) {
     if (e.path().extension() != ".mov") continue;
-    const MovementParse p = load_movement(e.path().string(), joints);
-    ASSERT_TRUE(p.ok()) << p.errors.front();
-    EXPECT_EQ(p.sequence->name, e.path().stem().string());
-    const MovementParse again = parse_movement(format_movement(*p.sequence), "again.mov", joints);
-    ASSERT_TRUE(again.ok()) << again.errors.front();
-    EXPECT_EQ(again.sequence->joints, p.sequence->joints);
+    const Result<JointSequence> p = load_movement(e.path().string(), joints);
+    ASSERT_TRUE(p.ok()) << p.message();
+    EXPECT_EQ(p.value->name, e.path().stem().string());
+    const Result<JointSequence> again = parse_movement(format_movement(*p.value), "again.mov", joints);
+    ASSERT_TRUE(again.ok()) << again.message();
+    EXPECT_EQ(again.value->joints, p.value->joints);
     ++n;
   }
   EXPECT_EQ(n, 8);
@@ -109,11 +109,11 @@ TEST(MovementFile, AllShippedMotionsParseAndRoundTrip) {
 
 TEST(MovementFile, ParsesAgainstARobot) {
   auto sim = make_sim();
-  const MovementParse p = parse_movement("kick\nRHipPitch\n-30\n0.5\n", "m.mov", sim->robot());
+  const Result<JointSequence> p = parse_movement("kick\nRHipPitch\n-30\n0.5\n", "m.mov", sim->robot());
   EXPECT_TRUE(p.ok());
-  const MovementParse bad = parse_movement("kick\nRWristYaw\n0\n0.5\n", "m.mov", sim->robot());
+  const Result<JointSequence> bad = parse_movement("kick\nRWristYaw\n0\n0.5\n", "m.mov", sim->robot());
   ASSERT_FALSE(bad.ok());
-  EXPECT_EQ(bad.errors.front(), "m.mov:2:1: error: unknown joint 'RWristYaw'");
+  EXPECT_EQ(bad.diagnostics.front().str(), "m.mov:2:1: error: unknown joint 'RWristYaw'");
 }
 
 }  // namespace

@@ -42,21 +42,21 @@ TEST(Scenario, ParsesAndSortsEvents) {
 TEST(Scenario, ErrorsHaveLineAndColumn) {
   auto s = parse_scenario("seed: 1\nrobot: {x: 1, yy: 2}\nevents:\n  - {t: 1, push: {direction: sideways}}\n", "s.yaml");
   ASSERT_FALSE(s.ok());
-  ASSERT_EQ(s.errors.size(), 2u) << s.message();
-  EXPECT_EQ(s.errors[0].rfind("s.yaml:2:15: error: unknown key 'yy'", 0), 0u) << s.errors[0];
-  EXPECT_EQ(s.errors[1].rfind("s.yaml:4:30: error: direction must be front or back", 0), 0u) << s.errors[1];
+  ASSERT_EQ(s.diagnostics.size(), 2u) << s.message();
+  EXPECT_EQ(s.diagnostics[0].str().rfind("s.yaml:2:15: error: unknown key 'yy'", 0), 0u) << s.diagnostics[0].str();
+  EXPECT_EQ(s.diagnostics[1].str().rfind("s.yaml:4:30: error: direction must be front or back", 0), 0u) << s.diagnostics[1].str();
 }
 
 TEST(Scenario, SyntaxErrorAndBadNumbers) {
   auto s = parse_scenario("duration: [1\n", "s.yaml");
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.errors[0].rfind("s.yaml:", 0), 0u);
+  EXPECT_EQ(s.diagnostics[0].str().rfind("s.yaml:", 0), 0u);
   auto n = parse_scenario("duration: long\n", "s.yaml");
   ASSERT_FALSE(n.ok());
-  EXPECT_EQ(n.errors[0], "s.yaml:1:11: error: expected a number, found 'long'");
+  EXPECT_EQ(n.diagnostics[0].str(), "s.yaml:1:11: error: expected a number, found 'long'");
   auto e = parse_scenario("events:\n  - {t: 1}\n", "s.yaml");
   ASSERT_FALSE(e.ok());
-  EXPECT_EQ(e.errors[0].rfind("s.yaml:2:5: error: an event needs exactly one of", 0), 0u) << e.errors[0];
+  EXPECT_EQ(e.diagnostics[0].str().rfind("s.yaml:2:5: error: an event needs exactly one of", 0), 0u) << e.diagnostics[0].str();
 }
 
 TEST(Scenario, ShippedScenariosLoad) {
@@ -190,7 +190,7 @@ TEST(RunScenario, BadConfigPathIsADiagnostic) {
   ASSERT_TRUE(s.ok());
   auto r = sim::run_scenario(*s.value, sim::RunOptions{});
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.errors[0], "/tmp/nowhere.yaml:1:1: error: cannot open file");
+  EXPECT_EQ(r.diagnostics[0].str(), "/tmp/nowhere.yaml: error: cannot open file");
 }
 
 }  // namespace

@@ -8,13 +8,15 @@
 #include <numbers>
 #include <string>
 
-#include "platform/config.hpp"
+#include "platform/angles.hpp"
+#include "platform/paths.hpp"
+#include "platform/sim/sim_params.hpp"
 #include "platform/movement_file.hpp"
 #include "platform/sim/simulator.hpp"
 
 namespace activa::platform::testing {
 
-inline constexpr double kDeg = std::numbers::pi / 180.0;
+inline constexpr double kDeg = kRadiansPerDegree;  // shorthand for the tests
 
 inline SimSetup default_setup() {
   auto s = load_default_sim_setup();
@@ -31,8 +33,8 @@ inline std::unique_ptr<sim::Simulator> make_sim(std::uint64_t seed = 1, bool noi
 
 inline JointSequence motion(const std::string& name, const RobotConfig& cfg) {
   auto m = load_movement(motions_dir() + "/" + name, cfg.joints);
-  EXPECT_TRUE(m.ok()) << (m.errors.empty() ? "" : m.errors.front());
-  return m.sequence.value_or(JointSequence{});
+  EXPECT_TRUE(m.ok()) << m.message();
+  return m.value.value_or(JointSequence{});
 }
 
 inline void run(sim::Simulator& sim, double seconds, double dt = 0.01) {

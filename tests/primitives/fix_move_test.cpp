@@ -8,7 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include "platform/config.hpp"
+#include "platform/paths.hpp"
+#include "platform/robot_config.hpp"
 #include "platform/movement_file.hpp"
 #include "primitives/motion_library.hpp"
 #include "tests/platform/sim_fixture.hpp"
@@ -199,10 +200,10 @@ TEST(FixMove, EveryMovementInMotionsParsesAgainstTheRobotConfig) {
   EXPECT_EQ(choices, files) << "FixMove's movement table and motions/ disagree";
   for (const auto& name : spec.choices) {
     const auto m = platform::load_movement(platform::motions_dir() + "/" + name + ".mov", cfg.joints);
-    EXPECT_TRUE(m.ok()) << name << ": " << (m.errors.empty() ? "" : m.errors.front());
+    EXPECT_TRUE(m.ok()) << name << ": " << m.message();
     if (m.ok()) {
-      EXPECT_EQ(m.sequence->name, name);
-      EXPECT_GT(m.sequence->duration(), 0.5) << name;
+      EXPECT_EQ(m.value->name, name);
+      EXPECT_GT(m.value->duration(), 0.5) << name;
     }
   }
 }
@@ -255,6 +256,35 @@ TEST(FixMove, ABrokenFileIsRefusedWithItsLocationAndTheLastGoodOneKeepsPlaying) 
   ASSERT_EQ(f.robot.played.size(), 3u);
   EXPECT_NE(f.robot.played[2].angles, first.angles);
   EXPECT_EQ(f.rig.errors.size(), 1u);
+}
+
+TEST(MotionLibrary, ARefusedFileComesBackWithItsErrorsAndTheLastGoodVersionStays) {
+  TempDir dir;
+  const std::string good = read(platform::motions_dir() + "/kick_front_left.mov");
+  const std::string path = dir.write("kick_front_left.mov", good);
+  primitives::MotionLibrary library(dir.path());
+  FakeRig f;
+  EXPECT_EQ(library.last_good("kick_front_left"), nullptr);
+  const auto first = library.load("kick_front_left", f.robot);
+  ASSERT_TRUE(first.ok()) << first.message();
+  ASSERT_NE(*first, nullptr);
+  EXPECT_EQ(library.load("kick_front_left", f.robot).value, first.value) << "unchanged text: the same sequence";
+
+  std::string broken = good;
+  broken.replace(broken.find("\n8 8 0\n") + 1, 1, "99");
+  dir.write("kick_front_left.mov", broken);
+  const auto refused = library.load("kick_front_left", f.robot);
+  EXPECT_FALSE(refused.ok());
+  EXPECT_FALSE(refused.value) << "a refused file has no value";
+  ASSERT_FALSE(refused.diagnostics.empty());
+  EXPECT_EQ(refused.diagnostics[0].str().rfind(path + ":3:1: error: angle 99 deg of LAnkleRoll", 0), 0u)
+      << refused.message();
+  EXPECT_EQ(library.last_good("kick_front_left"), *first);
+
+  const auto missing = library.load("no_such_move", f.robot);
+  EXPECT_FALSE(missing.ok());
+  EXPECT_EQ(missing.message(), dir.path() + "/no_such_move.mov: error: cannot open movement file\n");
+  EXPECT_EQ(library.last_good("no_such_move"), nullptr);
 }
 
 TEST(FixMove, WithoutAnyGoodVersionItFailsAndReports) {

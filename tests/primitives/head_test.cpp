@@ -6,15 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <numbers>
-
+#include "platform/angles.hpp"
 #include "tests/primitives/fixture.hpp"
 #include "tests/support/fake_robot.hpp"
 
 namespace activa::test {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = platform::kRadiansPerDegree;
 
 double approach(double x, double target, double step) {
   return x < target ? std::min(target, x + step) : std::max(target, x - step);

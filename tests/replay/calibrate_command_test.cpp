@@ -22,9 +22,8 @@ std::string read_file(const std::string& path) {
 }
 
 void expect_regenerates(const std::string& name) {
-  perception::Diagnostics d;
-  const auto rep = perception::calibrate_from_annotations(kCalibrationDir + "/" + name + ".annotations.yaml", "", d);
-  ASSERT_TRUE(rep) << (d.empty() ? "" : d[0].str());
+  const auto rep = perception::calibrate_from_annotations(kCalibrationDir + "/" + name + ".annotations.yaml", "");
+  ASSERT_TRUE(rep) << rep.message();
   const std::string shipped = read_file(kCalibrationDir + "/" + name + ".yaml");
   ASSERT_FALSE(shipped.empty());
   // Byte for byte: the shipped file is generated, never edited by hand.
@@ -74,8 +73,9 @@ class BadAnnotations : public ::testing::Test {
   // The first diagnostic, from the annotation file's name on.
   std::string error_of(const std::string& regions) {
     const std::string path = dir.write("a.yaml", "version: 1\nsize: [16, 8]\nregions:\n" + regions);
-    perception::Diagnostics d;
-    EXPECT_FALSE(perception::calibrate_from_annotations(path, "", d));
+    const auto r = perception::calibrate_from_annotations(path, "");
+    EXPECT_FALSE(r);
+    const Diagnostics& d = r.diagnostics;
     if (d.empty()) return "(no diagnostic)";
     const std::string s = d[0].str();
     return s.substr(s.rfind("a.yaml"));

@@ -80,8 +80,8 @@ TEST_F(PerceiveCommand, BadFramesAreNamedAndTheOthersStillProcessed) {
   const std::string broken = dir.write("broken.jpg", "not a jpeg");
   const auto r = perceive("-c " + kCalibrationDir + "/sim.yaml --size 64x48 " + truncated + " " + good + " " + broken);
   EXPECT_EQ(r.exit_code, 1) << r.out;
-  EXPECT_NE(r.out.find(truncated + ": 1000 bytes, but a 64x48 YUYV frame has 6144 (truncated?)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find(broken + ": cannot read image"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(truncated + ": error: 1000 bytes, but a 64x48 YUYV frame has 6144 (truncated?)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(broken + ": error: cannot read image"), std::string::npos) << r.out;
   const auto lines = json_lines(r.out);
   ASSERT_EQ(lines.size(), 3u) << r.out;
   EXPECT_TRUE(lines[0].contains("error"));
@@ -95,14 +95,14 @@ TEST_F(PerceiveCommand, WronglySizedFrame) {
   const std::string f = dir.write("f.yuyv", std::string(64 * 48 * 2, '\x80'));
   const auto r = perceive("-c " + kCalibrationDir + "/sim.yaml --size 64x40 " + f);
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.out.find(f + ": 6144 bytes, but a 64x40 YUYV frame has 5120 (wrong --size?)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(f + ": error: 6144 bytes, but a 64x40 YUYV frame has 5120 (wrong --size?)"), std::string::npos) << r.out;
 }
 
 TEST_F(PerceiveCommand, RawFrameWithoutSize) {
   const std::string f = dir.write("f.yuyv", std::string(64 * 48 * 2, '\x80'));
   const auto r = perceive("-c " + kCalibrationDir + "/sim.yaml " + f);
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.out.find(f + ": raw YUYV needs an even width and a height (--size WxH)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(f + ": error: raw YUYV needs an even width and a height (--size WxH)"), std::string::npos) << r.out;
 }
 
 TEST_F(PerceiveCommand, BadSize) {

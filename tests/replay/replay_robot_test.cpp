@@ -1,10 +1,13 @@
 // The replay backend on files written by the test: frames in order, one per advance(), the clock
 // 1/fps per frame, commands recorded, and every bad file named with a reason, never a crash.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "platform/replay/frame_file.hpp"
 #include "platform/replay/replay_robot.hpp"
+#include "platform/yuv.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace activa::platform {
@@ -107,6 +110,18 @@ TEST(ReplayRobot, BadFilesAreNamedWithAReasonAndTheReplayGoesOn) {
   EXPECT_TRUE(r.done());
   EXPECT_FALSE(r.advance());
   EXPECT_TRUE(r.error().empty());  // the end is not an error
+}
+
+TEST(ReplayRobot, AFifoIsRefusedWithoutWaitingForIt) {
+  test::TempDir dir;
+  const std::string fifo = dir.file("camera.yuyv");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto read = read_frame_file(fifo, 8, 4);  // would block for a writer if it were opened
+  EXPECT_FALSE(read.ok());
+  EXPECT_EQ(read.message(), fifo + ": error: not a regular file (a device, a pipe or a socket cannot be read as a frame)\n");
+  ReplayRobot r(options({fifo}));
+  EXPECT_FALSE(r.advance());
+  EXPECT_EQ(r.error(), fifo + ": error: not a regular file (a device, a pipe or a socket cannot be read as a frame)");
 }
 
 TEST(ReplayRobot, RawFramesNeedASize) {

@@ -1,8 +1,9 @@
 #include "tools/manager/access.hpp"
 
 #include <charconv>
-#include <fstream>
 #include <random>
+
+#include "engine/files/user_file.hpp"
 
 namespace activa::manager {
 
@@ -27,21 +28,17 @@ bool tokens_equal(std::string_view given, std::string_view expected) {
   return diff == 0 && !expected.empty();
 }
 
-std::optional<std::string> read_token_file(const std::string& path, std::string& error) {
-  std::ifstream in(path);
-  std::string line;
-  if (!in || !std::getline(in, line)) {
-    error = path + ": error: cannot read the manager token";
-    return std::nullopt;
-  }
+Result<std::string> read_token_file(const std::string& path) {
+  auto text = read_user_file(path, "cannot read the manager token");
+  if (!text) return text;
+  std::string line = text.value->substr(0, text.value->find('\n'));
   const auto b = line.find_first_not_of(" \t\r");
   const auto e = line.find_last_not_of(" \t\r");
   line = b == std::string::npos ? std::string() : line.substr(b, e - b + 1);
-  if (line.size() < 16) {
-    error = path + ":1:1: error: the manager token must be at least 16 characters";
-    return std::nullopt;
-  }
-  return line;
+  if (line.size() < 16)
+    return Result<std::string>::failure(
+        error_at({path, 1, static_cast<int>(b == std::string::npos ? 1 : b + 1)}, "the manager token must be at least 16 characters"));
+  return Result<std::string>{std::move(line), {}};
 }
 
 bool ListenAddress::loopback() const { return host == "127.0.0.1" || host == "localhost" || host == "::1"; }

@@ -6,15 +6,17 @@
 #include <string>
 #include <string_view>
 
+#include "engine/files/result.hpp"
+
 namespace activa::manager {
 
 // 32 hex digits from the system's random source.
 std::string random_token();
 // Same length and bytes, in a time that does not depend on where they differ.
 bool tokens_equal(std::string_view given, std::string_view expected);
-// The first line of `path`, without surrounding blanks; an error message if it cannot be read
-// or is shorter than 16 characters.
-std::optional<std::string> read_token_file(const std::string& path, std::string& error);
+// The first line of `path` (read through the door of every user file), without surrounding
+// blanks; refused if it cannot be read or is shorter than 16 characters.
+Result<std::string> read_token_file(const std::string& path);
 
 struct ListenAddress {
   std::string host = "127.0.0.1";

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <fstream>
-#include <sstream>
 
+#include "engine/files/user_file.hpp"
 #include "engine/language/behavior_check.hpp"
 
 namespace activa::manager {
@@ -21,12 +21,12 @@ bool plain_name(const std::string& n) {
   });
 }
 
+// Through the door of every user file: a regular file (a FIFO left in the folder cannot hold a
+// request up), at most limits::kMaxFileBytes.
 std::optional<std::string> slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  auto text = read_user_file(p.string());
+  if (!text) return std::nullopt;
+  return std::move(*text.value);
 }
 
 bool write_file(const fs::path& p, const std::string& text) {

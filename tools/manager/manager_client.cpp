@@ -62,8 +62,12 @@ std::optional<Target> command_line_target(const std::string& url, const std::str
                                           std::string& error) {
   std::string t = token;
   if (t.empty() && !token_file.empty()) {
-    auto read = read_token_file(token_file, error);
-    if (!read) return std::nullopt;
+    auto read = read_token_file(token_file);
+    if (!read) {
+      error = read.message();
+      error.pop_back();  // the caller ends the line
+      return std::nullopt;
+    }
     t = *read;
   }
   auto target = parse_target(url, t, error);

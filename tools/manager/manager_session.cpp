@@ -18,13 +18,11 @@
 namespace activa::manager {
 
 namespace {
+// The fields of `activa check --format json` (valid UTF-8 whatever bytes a name holds), and the line.
 nlohmann::json diagnostic_fields(const Diagnostic& d) {
-  return {{"file", d.where.file},
-          {"line", d.where.line},
-          {"col", d.where.col},
-          {"severity", d.is_error() ? "error" : "warning"},
-          {"message", d.message},
-          {"text", d.str()}};
+  nlohmann::json j = nlohmann::json::parse(to_json({d})).at(0);
+  j["text"] = d.str();
+  return j;
 }
 
 // The folder a library reads as a whole: its first folder. Files given one by one have none.
@@ -79,8 +77,12 @@ void ManagerSession::listen_to_behaviors() {
 
 bool ManagerSession::start(std::string& error, std::string& note) {
   if (!options_.token_file.empty()) {
-    auto t = read_token_file(options_.token_file, error);
-    if (!t) return false;
+    auto t = read_token_file(options_.token_file);
+    if (!t) {
+      error = t.message();
+      error.pop_back();  // the caller ends the line
+      return false;
+    }
     options_.token = *t;
   }
   if (host_.library) {

@@ -9,16 +9,16 @@ namespace activa::tools {
 
 namespace gc = gamecontroller;
 
-platform::Loaded<std::unique_ptr<GameSession>> GameSession::open(GameMode mode, const gc::LinkConfig& player,
+Result<std::unique_ptr<GameSession>> GameSession::open(GameMode mode, const gc::LinkConfig& player,
                                                                  const platform::GameScript& script) {
-  platform::Loaded<std::unique_ptr<GameSession>> out;
+  Result<std::unique_ptr<GameSession>> out;
   std::unique_ptr<GameSession> s(new GameSession);
   s->mode_ = mode;
   gc::LinkConfig link = player;
   if (mode == GameMode::Sim) {
     s->game_ = std::make_unique<platform::sim::SimGame>(script, player.team_number, player.player_number);
     if (const std::string err = s->game_->open(); !err.empty()) {
-      out.errors.push_back("simulated GameController: " + err);
+      out.diagnostics.push_back(error_at({"simulated GameController", 0, 0}, err));
       return out;
     }
     link.listen = {0x7f000001, 0};
@@ -26,7 +26,7 @@ platform::Loaded<std::unique_ptr<GameSession>> GameSession::open(GameMode mode, 
   }
   s->link_ = std::make_unique<gc::RobotLink>(link);
   if (const std::string err = s->link_->open(); !err.empty()) {
-    out.errors.push_back("GameController link: " + err);
+    out.diagnostics.push_back(error_at({"GameController link on " + link.listen.str(), 0, 0}, err));
     return out;
   }
   if (s->game_)

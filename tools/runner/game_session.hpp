@@ -30,8 +30,9 @@ class GameSession {
  public:
   // `player` is the robot's config (player and team number, address and ports); in sim mode the
   // address and ports are replaced by loopback ones.
-  static platform::Loaded<std::unique_ptr<GameSession>> open(GameMode mode, const gamecontroller::LinkConfig& player,
-                                                             const platform::GameScript& script = {});
+  // Refused (a port cannot be bound, say) with one diagnostic naming the side that failed.
+  static Result<std::unique_ptr<GameSession>> open(GameMode mode, const gamecontroller::LinkConfig& player,
+                                                   const platform::GameScript& script = {});
   ~GameSession();
 
   GameMode mode() const { return mode_; }

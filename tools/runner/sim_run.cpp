@@ -29,12 +29,14 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
   RunLog log;  // before the host: the engine reports to it until its very end
   std::atomic<manager::ManagerSession*> told{nullptr};  // the file watcher's thread tells the Manager too
   EngineHost host(EngineOptions{100.0});
-  r.diagnostics = host.load_behaviors(opt.behaviors.empty() ? std::vector<std::string>{default_behaviors_dir()}
-                                                            : opt.behaviors);
+  const std::vector<std::string> behaviors =
+      opt.behaviors.empty() ? std::vector<std::string>{default_behaviors_dir()} : opt.behaviors;
+  r.diagnostics = host.load_behaviors(behaviors);
   if (has_errors(r.diagnostics)) return r;
   Component* root = host.engine().find(opt.root);
   if (!root) {
-    r.diagnostics.push_back(error_at({opt.root, 0, 0}, "no component named '" + opt.root + "' to run"));
+    // Where it was looked for, not the missing name, is the "file" of this finding.
+    r.diagnostics.push_back(error_at({behaviors.front(), 0, 0}, "no component named '" + opt.root + "' to run"));
     return r;
   }
   log.attach(host);
@@ -117,7 +119,7 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
   r.cycles = host.cycles();
   r.cost_per_frame_us = cost.per_frame_us();
   if (!ran.ok()) {
-    for (const auto& e : ran.errors) r.diagnostics.push_back(error_at({"", 0, 0}, e));
+    r.diagnostics.insert(r.diagnostics.end(), ran.diagnostics.begin(), ran.diagnostics.end());
     return r;
   }
   r.ran = true;

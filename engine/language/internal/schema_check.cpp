@@ -7,8 +7,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "engine/files/limits.hpp"
+#include "engine/files/yaml_reader.hpp"
+
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -77,18 +79,13 @@ std::string pointer_token(const std::string& s) {
   return out;
 }
 
-// YAML 1.2 core, restricted to what the parser accepts as a number: decimal only (no 0x, and
-// no inf/nan, which from_chars would take). Hand-written: std::regex costs microseconds a scalar.
+// YAML 1.2 core, as the YAML layer reads numbers and booleans (decimal only: no 0x, no inf/nan).
+// The character test first: std::regex or a failed parse costs more than a scan.
 json plain_scalar(const std::string& s) {
-  if (s == "true") return true;
-  if (s == "false") return false;
+  if (const auto b = read_bool(s)) return *b;
   if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos) return s;
-  const char* b = s.data();
-  const char* e = s.data() + s.size();
-  if (*b == '+') ++b;
   double v = 0;
-  const auto r = std::from_chars(b, e, v);
-  if (r.ec != std::errc() || r.ptr != e) return s;
+  if (read_number(s, v) != NumberProblem::None) return s;
   const bool integral = s.find_first_of(".eE") == std::string::npos && std::abs(v) < 9e15;
   return integral ? json(static_cast<std::int64_t>(v)) : json(v);
 }
@@ -104,7 +101,7 @@ class Converter {
 
   json run(const YAML::Node& n, const std::string& ptr, int depth) {
     if (n.Mark().line >= 0 && !marks_.value.count(ptr)) marks_.value[ptr] = n.Mark();
-    if (depth > 64) return nullptr;  // yaml-cpp aliases cannot recurse, but stay bounded anyway
+    if (depth > limits::kMaxYamlDepth) return nullptr;  // parse_yaml refused deeper files already
     switch (n.Type()) {
       case YAML::NodeType::Scalar:
         return n.Tag() == "?" ? plain_scalar(n.Scalar()) : json(n.Scalar());  // "!": quoted, a string
@@ -501,7 +498,7 @@ class Reporter {
     return s;
   }
 
-  SourceMark from(const YAML::Mark& m) const { return {file_, m.line + 1, m.column + 1}; }
+  SourceMark from(const YAML::Mark& m) const { return source_mark(m, file_); }
   // The root is reported at 1:1 like the parser's own file-level errors (so they merge).
   SourceMark value_mark(const std::string& ptr) const {
     if (ptr.empty()) return at_start();
@@ -522,13 +519,9 @@ class Reporter {
 }  // namespace
 
 void validate_behavior_schema(const std::string& yaml_text, const std::string& file, Diagnostics& diags) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception&) {
-    return;  // the parser reports syntax errors, with their position
-  }
-  validate_behavior_schema(root, yaml_text, file, diags);
+  const Result<YAML::Node> doc = parse_yaml(yaml_text, file);
+  if (!doc.value) return;  // the parser reports syntax errors and the door's, with their position
+  validate_behavior_schema(*doc.value, yaml_text, file, diags);
 }
 
 void validate_behavior_schema(const YAML::Node& root, const std::string& yaml_text, const std::string& file,

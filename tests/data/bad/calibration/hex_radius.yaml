@@ -1,0 +1,3 @@
+classes:
+  orange:
+    radius: 0x8

@@ -1,0 +1,3 @@
+classes: {}
+detector:
+  goal_min_density: -.inf

@@ -1,0 +1,2 @@
+# Calibración del laboratorio (Latin-1)
+classes: {}

@@ -1,0 +1,3 @@
+classes: {}
+detector:
+  ball_min_density: nan

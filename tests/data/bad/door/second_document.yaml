@@ -1,0 +1,6 @@
+# BAD: a second YAML document would be ignored.
+component: Two
+initial: A
+states: {A: {}}
+---
+component: Three

@@ -1,0 +1,2 @@
+game:
+  half_s: 0x258

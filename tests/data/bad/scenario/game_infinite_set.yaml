@@ -1,0 +1,3 @@
+duration: 10
+game:
+  set_s: .inf

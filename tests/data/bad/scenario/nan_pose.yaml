@@ -1,0 +1,2 @@
+seed: 2
+robot: {x: .nan, y: 0}

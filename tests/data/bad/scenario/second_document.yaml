@@ -1,0 +1,4 @@
+seed: 2
+duration: 5
+---
+duration: 60
