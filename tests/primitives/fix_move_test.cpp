@@ -208,13 +208,26 @@ TEST(FixMove, EveryMovementInMotionsParsesAgainstTheRobotConfig) {
   }
 }
 
-TEST(FixMove, ABrokenFileIsRefusedWithItsLocationAndTheLastGoodOneKeepsPlaying) {
+// kick_front_left.mov copied into a folder of its own, and a library reading that folder; line 3
+// ("8 8 0": LAnkleRoll first) can be rewritten.
+struct KickCopy {
   TempDir dir;
-  const std::string good = read(platform::motions_dir() + "/kick_front_left.mov");
-  const std::string path = dir.write("kick_front_left.mov", good);
-  primitives::MotionLibrary library(dir.path());
+  std::string good = read(platform::motions_dir() + "/kick_front_left.mov");
+  std::string path = dir.write("kick_front_left.mov", good);
+  primitives::MotionLibrary library{dir.path()};
+  // The file with line 3's first angle replaced by `angle`.
+  std::string with_line3(const std::string& angle) const {
+    std::string s = good;
+    s.replace(s.find("\n8 8 0\n") + 1, 1, angle);
+    return s;
+  }
+};
+
+TEST(FixMove, ABrokenFileIsRefusedWithItsLocationAndTheLastGoodOneKeepsPlaying) {
+  KickCopy kick;
+  const std::string& path = kick.path;
   FakeRig f;
-  f.rig.engine.provide(&library);
+  f.rig.engine.provide(&kick.library);
   f.rig.choose("FixMove", "movement", "kick_front_left");
   f.rig.engine.activate("FixMove");
   f.step();
@@ -222,9 +235,7 @@ TEST(FixMove, ABrokenFileIsRefusedWithItsLocationAndTheLastGoodOneKeepsPlaying) 
   const platform::JointSequence first = f.robot.played[0];
 
   // Mid-movement, the file gets an angle outside LAnkleRoll's range (line 3, column 1).
-  std::string broken = good;
-  broken.replace(broken.find("\n8 8 0\n") + 1, 1, "99");
-  dir.write("kick_front_left.mov", broken);
+  kick.dir.write("kick_front_left.mov", kick.with_line3("99"));
   f.robot.status.progress = 0.5;
   f.step();
   EXPECT_EQ(f.phase(), "playing");  // not cut: nothing is reloaded while it plays
@@ -247,9 +258,7 @@ TEST(FixMove, ABrokenFileIsRefusedWithItsLocationAndTheLastGoodOneKeepsPlaying) 
   EXPECT_EQ(f.rig.c("FixMove").stats().errors, 1u);
 
   // Fixed again: the new text plays.
-  std::string edited = good;
-  edited.replace(edited.find("\n8 8 0\n") + 1, 1, "5");
-  dir.write("kick_front_left.mov", edited);
+  kick.dir.write("kick_front_left.mov", kick.with_line3("5"));
   f.rig.engine.release(f.rig.c("FixMove"));
   f.rig.engine.activate("FixMove");
   f.step();
@@ -259,10 +268,8 @@ TEST(FixMove, ABrokenFileIsRefusedWithItsLocationAndTheLastGoodOneKeepsPlaying) 
 }
 
 TEST(MotionLibrary, ARefusedFileComesBackWithItsErrorsAndTheLastGoodVersionStays) {
-  TempDir dir;
-  const std::string good = read(platform::motions_dir() + "/kick_front_left.mov");
-  const std::string path = dir.write("kick_front_left.mov", good);
-  primitives::MotionLibrary library(dir.path());
+  KickCopy kick;
+  primitives::MotionLibrary& library = kick.library;
   FakeRig f;
   EXPECT_EQ(library.last_good("kick_front_left"), nullptr);
   const auto first = library.load("kick_front_left", f.robot);
@@ -270,20 +277,18 @@ TEST(MotionLibrary, ARefusedFileComesBackWithItsErrorsAndTheLastGoodVersionStays
   ASSERT_NE(*first, nullptr);
   EXPECT_EQ(library.load("kick_front_left", f.robot).value, first.value) << "unchanged text: the same sequence";
 
-  std::string broken = good;
-  broken.replace(broken.find("\n8 8 0\n") + 1, 1, "99");
-  dir.write("kick_front_left.mov", broken);
+  kick.dir.write("kick_front_left.mov", kick.with_line3("99"));
   const auto refused = library.load("kick_front_left", f.robot);
   EXPECT_FALSE(refused.ok());
   EXPECT_FALSE(refused.value) << "a refused file has no value";
   ASSERT_FALSE(refused.diagnostics.empty());
-  EXPECT_EQ(refused.diagnostics[0].str().rfind(path + ":3:1: error: angle 99 deg of LAnkleRoll", 0), 0u)
+  EXPECT_EQ(refused.diagnostics[0].str().rfind(kick.path + ":3:1: error: angle 99 deg of LAnkleRoll", 0), 0u)
       << refused.message();
   EXPECT_EQ(library.last_good("kick_front_left"), *first);
 
   const auto missing = library.load("no_such_move", f.robot);
   EXPECT_FALSE(missing.ok());
-  EXPECT_EQ(missing.message(), dir.path() + "/no_such_move.mov: error: cannot open movement file\n");
+  EXPECT_EQ(missing.message(), kick.dir.path() + "/no_such_move.mov: error: cannot open movement file\n");
   EXPECT_EQ(library.last_good("no_such_move"), nullptr);
 }
 
