@@ -40,7 +40,7 @@ Result<Scenario> parse_scenario(const std::string& text, const std::string& file
   if (s.duration <= 0) r.error(root["duration"], "duration must be positive");
   if (root["robot"]) {
     const YAML::Node rb = r.map(root, "robot");
-    r.check_keys(rb, {"x", "y", "theta", "head_yaw", "head_pitch"});
+    r.check_keys(rb, {"x", "y", "theta", "head_yaw", "head_pitch"}, "robot");
     s.robot_pose = Eigen::Vector3d(r.number(rb, "x", s.robot_pose.x()), r.number(rb, "y", s.robot_pose.y()),
                                    r.number(rb, "theta", s.robot_pose.z()));
     s.head_yaw = r.number(rb, "head_yaw", 0.0);
@@ -48,7 +48,7 @@ Result<Scenario> parse_scenario(const std::string& text, const std::string& file
   }
   if (root["ball"]) {
     const YAML::Node b = r.map(root, "ball");
-    r.check_keys(b, {"x", "y", "vx", "vy"});
+    r.check_keys(b, {"x", "y", "vx", "vy"}, "ball");
     s.ball = Eigen::Vector2d(r.number(b, "x", 0.0), r.number(b, "y", 0.0));
     s.ball_velocity = Eigen::Vector2d(r.number(b, "vx", 0.0), r.number(b, "vy", 0.0));
   }
@@ -60,7 +60,7 @@ Result<Scenario> parse_scenario(const std::string& text, const std::string& file
         r.error(e, "an event must be a map like {t: 1.0, push: {direction: front}}");
         continue;
       }
-      r.check_keys(e, {"t", "push", "move_ball", "add_robot"});
+      r.check_keys(e, {"t", "push", "move_ball", "add_robot"}, "an event");
       ScenarioEvent x;
       x.line = r.mark(e).line;
       x.t = r.number(e, "t");
@@ -72,20 +72,20 @@ Result<Scenario> parse_scenario(const std::string& text, const std::string& file
       }
       if (e["push"]) {
         const YAML::Node p = r.map(e, "push");
-        r.check_keys(p, {"direction"});
+        r.check_keys(p, {"direction"}, "push");
         x.kind = ScenarioEvent::Kind::Push;
         const std::string d = r.string(p, "direction");
         if (d != "front" && d != "back") r.error(p["direction"] ? p["direction"] : p, "direction must be front or back, found '" + d + "'");
         x.fall_front = d == "front";
       } else if (e["move_ball"]) {
         const YAML::Node m = r.map(e, "move_ball");
-        r.check_keys(m, {"x", "y", "vx", "vy"});
+        r.check_keys(m, {"x", "y", "vx", "vy"}, "move_ball");
         x.kind = ScenarioEvent::Kind::MoveBall;
         x.pose = Eigen::Vector3d(r.number(m, "x"), r.number(m, "y"), 0.0);
         x.velocity = Eigen::Vector2d(r.number(m, "vx", 0.0), r.number(m, "vy", 0.0));
       } else {
         const YAML::Node a = r.map(e, "add_robot");
-        r.check_keys(a, {"x", "y", "theta", "team"});
+        r.check_keys(a, {"x", "y", "theta", "team"}, "add_robot");
         x.kind = ScenarioEvent::Kind::AddRobot;
         x.pose = Eigen::Vector3d(r.number(a, "x"), r.number(a, "y"), r.number(a, "theta", 0.0));
         const std::string team = r.string(a, "team", "blue");

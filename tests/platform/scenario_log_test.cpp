@@ -43,7 +43,7 @@ TEST(Scenario, ErrorsHaveLineAndColumn) {
   auto s = parse_scenario("seed: 1\nrobot: {x: 1, yy: 2}\nevents:\n  - {t: 1, push: {direction: sideways}}\n", "s.yaml");
   ASSERT_FALSE(s.ok());
   ASSERT_EQ(s.diagnostics.size(), 2u) << s.message();
-  EXPECT_EQ(s.diagnostics[0].str().rfind("s.yaml:2:15: error: unknown key 'yy'", 0), 0u) << s.diagnostics[0].str();
+  EXPECT_EQ(s.diagnostics[0].str(), "s.yaml:2:15: error: unknown key 'yy' in robot (expected one of: x, y, theta, head_yaw, head_pitch)");
   EXPECT_EQ(s.diagnostics[1].str().rfind("s.yaml:4:30: error: direction must be front or back", 0), 0u) << s.diagnostics[1].str();
 }
 

@@ -101,8 +101,9 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
           told = m;
           if (opt.on_manager) opt.on_manager(*m, note);
         } else {
+          // The run goes on without it: said once, as it came (a token file's own diagnostic
+          // line, or why it cannot listen), not wrapped again as a diagnostic of a file "--manager".
           std::fprintf(stderr, "%s\n", error.c_str());
-          r.diagnostics.push_back(error_at({"--manager", 0, 0}, error));
         }
       }
     }
