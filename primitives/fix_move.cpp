@@ -119,7 +119,7 @@ struct FixMove : Component {
       }
     }
     // Reported once everything is set up: the engine counts and shows it, FixMove carries on.
-    if (!m.diagnostics.empty()) {
+    if (!m.ok()) {
       std::string text = to_text(m.diagnostics);
       text.pop_back();  // the engine's error line ends itself
       throw std::runtime_error(text);

@@ -13,8 +13,8 @@
 #include "engine/core/component.hpp"
 #include "engine/core/engine.hpp"
 #include "engine/core/registry.hpp"
-#include "platform/gamecontroller/robot_link.hpp"
 #include "platform/angles.hpp"
+#include "platform/gamecontroller/robot_link.hpp"
 
 namespace activa::primitives {
 

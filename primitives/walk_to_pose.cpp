@@ -16,8 +16,8 @@
 
 #include "engine/core/component.hpp"
 #include "engine/core/registry.hpp"
-#include "platform/robot.hpp"
 #include "platform/angles.hpp"
+#include "platform/robot.hpp"
 
 namespace activa::primitives {
 

@@ -12,7 +12,11 @@ namespace activa::platform {
 ReplayRobot::ReplayRobot(ReplayOptions options) : opts_(std::move(options)), selected_(opts_.camera) {
   const std::string path = opts_.robot_config.empty() ? default_robot_config_path() : opts_.robot_config;
   auto cfg = load_robot_config(path);
-  if (!cfg) throw std::runtime_error(cfg.message());
+  if (!cfg) {
+    std::string why = cfg.message();
+    if (!why.empty()) why.pop_back();  // the catcher ends the line
+    throw std::runtime_error(why);
+  }
   cfg_ = *cfg.value;
   torso_height_ = standing_torso_height(cfg_);
   if (!(opts_.fps > 0)) opts_.fps = cfg_.fps;

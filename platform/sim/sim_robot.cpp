@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "platform/sim/getup.hpp"
 #include "platform/angles.hpp"
+#include "platform/sim/getup.hpp"
 
 namespace activa::platform::sim {
 namespace {

@@ -10,7 +10,7 @@ namespace activa::tools {
 namespace gc = gamecontroller;
 
 Result<std::unique_ptr<GameSession>> GameSession::open(GameMode mode, const gc::LinkConfig& player,
-                                                                 const platform::GameScript& script) {
+                                                       const platform::GameScript& script) {
   Result<std::unique_ptr<GameSession>> out;
   std::unique_ptr<GameSession> s(new GameSession);
   s->mode_ = mode;
