@@ -2,7 +2,10 @@
 // `activa check` checks the folder; a clean file is saved atomically and applied through the
 // hot-reload path with the running states kept; a broken one is refused with its
 // file:line:col and the robot plays on with what it had.
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 
 #include "engine/language/behavior_check.hpp"
@@ -37,6 +40,21 @@ TEST(ManagerFiles, ListAndRead) {
   EXPECT_EQ(a.status, 200);
   EXPECT_EQ(a.body, m.read_behavior("player.yaml"));
   EXPECT_EQ(m.client().get("/api/v1/behaviors/nothing.yaml").status, 404);
+}
+
+// A FIFO named like a behaviour file is refused at once: opening it would wait for a writer and
+// hold the request's thread for good (the name is refused, and the store reads through the door
+// of every user file, which opens regular files only).
+TEST(ManagerFiles, AFifoInTheFolderHoldsNoRequestUp) {
+  ManagedSim m;
+  const std::string fifo = m.behaviors + "/pipe.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  const manager::Answer a = m.client().get("/api/v1/behaviors/pipe.yaml");
+  EXPECT_EQ(a.status, 400) << a.body;
+  EXPECT_EQ(a.json()["error"], "pipe.yaml is not a regular file");
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+  for (const auto& f : m.get("/api/v1/behaviors")["files"]) EXPECT_NE(f["name"], "pipe.yaml");
 }
 
 TEST(ManagerFiles, ACleanWriteIsSavedAndAppliedWithTheStateKept) {
