@@ -14,11 +14,15 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 # The Manager's pages in Debian's chromium against build/activa (skipped, saying why, only where
 # no browser could be installed); screenshots in build/web-test-results/.
 bash tools/web-test.sh
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACTIVA_SANITIZE=ON -DACTIVA_BUILD_BENCH=OFF
+# Sanitizer builds at -O1 with line tables only (-g1): enough for file:line in every report, and
+# on this 2-core machine half the compile time of -O2 -g (valijson's schema_check.cpp: 62 s vs
+# 123 s), which keeps CI under its hour.
+sanitizer_flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DACTIVA_BUILD_BENCH=OFF)
+cmake -S . -B build-asan "${sanitizer_flags[@]}" -DACTIVA_SANITIZE=ON
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs"
-cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACTIVA_TSAN=ON -DACTIVA_BUILD_BENCH=OFF
+cmake -S . -B build-tsan "${sanitizer_flags[@]}" -DACTIVA_TSAN=ON
 cmake --build build-tsan -j"$jobs" --target activa_manager_tests activa_behavior_tests activa_runner_tests
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tools/tsan.supp
 build-tsan/tests/activa_manager_tests

@@ -84,7 +84,6 @@ void GameController::tick(double dt) {
     penalty_left_[i] -= dt;
     if (penalty_left_[i] <= 0) {
       unpenalise(static_cast<std::uint8_t>(i + 1));
-      unpenalised_.push_back(static_cast<std::uint8_t>(i + 1));
     } else {
       players[i].secs_till_unpenalised = static_cast<std::uint8_t>(std::clamp(std::ceil(penalty_left_[i]), 0.0, 255.0));
     }
@@ -131,6 +130,7 @@ void GameController::penalise(std::uint8_t player, Penalty p, double secs, doubl
 void GameController::unpenalise(std::uint8_t player) {
   if (player < 1 || player > kMaxPlayers) return;
   auto& info = msg_.teams[0].players[player - 1u];
+  if (info.penalty != 0) unpenalised_.push_back(player);  // the referee puts it back on the field
   info = RobotInfo{};
   penalty_left_[player - 1u] = 0;
   next_send_ = std::min(next_send_, now_);

@@ -66,6 +66,9 @@ class GameController {
   void unpenalise(std::uint8_t player);
   void next_state(double now);                      // initial -> ready -> set -> playing -> finished
   void set_state(State s, double now);
+  // The referee's clock on or off: off, the states change only by the buttons above (a person
+  // at the Manager runs the game); the half's clock and the penalties still count down.
+  void set_automatic(bool on) { config_.automatic = on; }
 
   const ControlMessage& message() const { return msg_; }
   State state() const { return static_cast<State>(msg_.state); }
@@ -74,7 +77,7 @@ class GameController {
 
   // What happened, for the referee and the logs. Takers clear them.
   std::vector<StateChange> take_state_changes();
-  std::vector<std::uint8_t> take_unpenalised();  // players whose penalty just ended
+  std::vector<std::uint8_t> take_unpenalised();  // players whose penalty just ended (or was lifted)
 
   // Return messages: every one accepted, and the counts of accepted and dropped ones.
   const std::vector<ReceivedReturn>& returns() const { return returns_; }

@@ -107,6 +107,11 @@ constexpr const char* kPenaltyNames[] = {"none", "illegal_ball_contact", "pushin
 
 const char* state_name(std::uint8_t state) { return state < std::size(kStateNames) ? kStateNames[state] : "unknown"; }
 
+const char* set_play_name(std::uint8_t set_play) {
+  static constexpr const char* kNames[] = {"none", "goal_kick", "pushing_free_kick", "corner_kick", "kick_in", "penalty_kick"};
+  return set_play < std::size(kNames) ? kNames[set_play] : "unknown";
+}
+
 const char* penalty_name(std::uint8_t penalty) {
   return penalty < std::size(kPenaltyNames) && kPenaltyNames[penalty] ? kPenaltyNames[penalty] : "other";
 }

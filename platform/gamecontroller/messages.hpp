@@ -39,6 +39,7 @@ enum class Penalty : std::uint8_t {
 // Names as behaviours, scenario files and logs write them ("playing", "leaving_the_field").
 const char* state_name(std::uint8_t state);      // "unknown" past standby
 const char* penalty_name(std::uint8_t penalty);  // "other" for codes the league does not use
+const char* set_play_name(std::uint8_t set_play);  // "unknown" past penalty_kick
 std::optional<State> state_from_name(std::string_view name);
 std::optional<Penalty> penalty_from_name(std::string_view name);
 

@@ -90,6 +90,31 @@ void SimGame::step(Simulator& sim, EventLog* log) {
     }
 }
 
+void SimGame::set_automatic(bool on, double now) {
+  if (on == automatic()) return;
+  controller_.set_automatic(on);
+  note(now, on ? "referee automatic" : "referee manual", nullptr);
+}
+
+void SimGame::press_next_state(double now) { controller_.next_state(now); }
+
+void SimGame::press_state(gc::State s, double now) { controller_.set_state(s, now); }
+
+void SimGame::press_penalise(gc::Penalty p, double secs, double now) {
+  if (p == gc::Penalty::None) return;
+  controller_.penalise(player_, p, secs, now);
+  note(now, std::string("penalised ") + gc::penalty_name(static_cast<std::uint8_t>(p)), nullptr);
+}
+
+void SimGame::press_unpenalise(double) {
+  controller_.unpenalise(player_);
+}
+
+void SimGame::press_goal(bool ours, double now) {
+  if (controller_.state() == gc::State::Playing) note(now, ours ? "goal ours" : "goal theirs", nullptr);
+  controller_.goal(ours, now);
+}
+
 // Off the field beside the side line nearer to where it is, facing the field, out of play.
 void SimGame::remove(Simulator& sim) {
   const FieldConfig& f = sim.world().field();

@@ -39,6 +39,19 @@ class SimGame {
   // Before the robot's cycle at sim.time(). log may be null.
   void step(Simulator& sim, EventLog* log);
 
+  // The GameController's buttons, pressed by a person (the Manager) at simulated time `now`, and
+  // noted in the records like the script's events; what follows (a robot taken off or put back,
+  // the kick-off ball) happens at the next step(). With the referee's clock on, the clock moves
+  // the states on by itself as well.
+  void set_automatic(bool on, double now);
+  bool automatic() const { return controller_.config().automatic; }
+  void press_next_state(double now);
+  void press_state(gamecontroller::State s, double now);
+  void press_penalise(gamecontroller::Penalty p, double secs, double now);  // our robot
+  void press_unpenalise(double now);
+  void press_goal(bool ours, double now);  // counts only while playing
+  std::uint8_t player() const { return player_; }
+
   gamecontroller::GameController& controller() { return controller_; }
   const gamecontroller::GameController& controller() const { return controller_; }
   const std::vector<GameRecord>& records() const { return records_; }

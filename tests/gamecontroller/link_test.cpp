@@ -246,6 +246,36 @@ TEST(GameControllerRules, APenaltyCountsDownAndEndsOnItsOwn) {
   EXPECT_EQ(v.message.teams[0].players[1].penalty, 0);
 }
 
+// The referee's clock off (a person at the Manager runs the game): the states stay until a button
+// moves them on, the half's clock still runs in playing, and a penalty lifted by hand is told
+// like one that ran out, so the simulator puts the robot back.
+TEST(GameControllerRules, WithTheRefereesClockOffOnlyTheButtonsMoveTheGameOn) {
+  Pair p;
+  p.open();
+  p.controller.set_automatic(false);
+  p.run_until(60.0);  // well past initial (2 s) and ready (45 s)
+  EXPECT_EQ(p.controller.state(), gc::State::Initial);
+  p.controller.next_state(p.t);
+  p.controller.next_state(p.t);
+  p.controller.next_state(p.t);
+  p.run_until(70.0);
+  EXPECT_EQ(p.controller.state(), gc::State::Playing);
+  EXPECT_NEAR(p.controller.message().secs_remaining, 590, 1);  // the half's clock ran for the 10 s of playing
+  p.controller.penalise(2, gc::Penalty::Pushing, 45, p.t);
+  p.run_until(75.0);
+  EXPECT_TRUE(p.controller.penalised(2));
+  p.controller.unpenalise(2);
+  p.controller.unpenalise(2);  // twice: told once
+  EXPECT_EQ(p.controller.take_unpenalised(), std::vector<std::uint8_t>{2});
+  p.controller.unpenalise(3);  // never penalised: nothing to tell
+  EXPECT_TRUE(p.controller.take_unpenalised().empty());
+  p.cycle();
+  gc::LinkView v;
+  ASSERT_TRUE(p.link->view(v));
+  EXPECT_EQ(v.message.teams[0].players[1].penalty, 0);
+  EXPECT_EQ(v.message.state, static_cast<std::uint8_t>(gc::State::Playing));
+}
+
 // The network side on its own thread (a real robot): the loop side reads and reports at will
 // and is never blocked. Waits only on the socket (for the answer) with a generous deadline; the
 // ThreadSanitizer build of this test is what checks the hand-over.

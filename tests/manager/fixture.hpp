@@ -24,6 +24,7 @@
 #include "tools/manager/manager_client.hpp"
 #include "tools/manager/manager_session.hpp"
 #include "tools/runner/engine_host.hpp"
+#include "tools/runner/game_session.hpp"
 
 namespace activa::test {
 
@@ -34,6 +35,7 @@ struct ManagedSimOptions {
   bool simulator = true;  // false: a host without simulator controls (as a replay would be)
   manager::ServerOptions server;
   double heartbeat_s = 5;  // breakpoints are released when no client was heard for this long
+  bool game = false;  // a simulated GameController runs a half; the root is then the Game
 };
 
 struct ManagedSim {
@@ -45,6 +47,7 @@ struct ManagedSim {
   std::string behaviors;
   std::unique_ptr<platform::sim::Simulator> sim;
   BehaviorEvents events;
+  std::unique_ptr<tools::GameSession> game;  // the robot's GameController link and the simulated one
   tools::EngineHost host{EngineOptions{100.0}};
   Engine& engine = host.engine();
   BehaviorLibrary* library = nullptr;
@@ -68,7 +71,17 @@ struct ManagedSim {
       transitions.push_back(c.name() + ": " + from + " -> " + to);
     };
     engine.provide(&events);
-    host.start(*engine.find("Player"), 0);
+    if (o.game) {
+      gamecontroller::LinkConfig player;
+      player.team_number = 5;
+      player.player_number = 2;
+      auto opened = tools::GameSession::open(tools::GameMode::Sim, player);
+      EXPECT_TRUE(opened.ok()) << opened.message();
+      if (!opened.ok()) return;
+      game = std::move(*opened.value);
+      game->attach(engine);
+    }
+    host.start(*engine.find(o.game ? "Game" : "Player"), 0);
     manager::ManagerOptions m;
     m.listen.port = 0;  // any free port: tests never collide
     m.token = kToken;
@@ -91,6 +104,7 @@ struct ManagedSim {
       session->boundary();
       return false;
     }
+    if (game) game->before_cycle(*sim, nullptr);  // what the GameController says reaches this cycle
     host.cycle(seconds_to_nanos(sim->time()));
     sim->step(0.01);
     return true;

@@ -22,6 +22,7 @@ namespace activa::manager {
 class BehaviorStore;
 class Debugger;
 class FrameTap;
+class GamePanel;
 class SimPanel;
 
 // What the server serves; everything but the channel is optional (its endpoints answer 404).
@@ -30,6 +31,7 @@ struct ServerParts {
   BehaviorStore* behaviors = nullptr;
   FrameTap* frames = nullptr;
   SimPanel* sim = nullptr;  // sim backend only
+  GamePanel* game = nullptr;  // only where the engine has a GameController link
   Debugger* debugger = nullptr;  // breakpoints, pause and step (docs/manager-api.md)
   std::function<std::uint64_t()> behaviors_generation;  // any thread: reloads applied so far
   std::string backend = "sim";

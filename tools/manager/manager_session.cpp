@@ -12,6 +12,7 @@
 #include "tools/manager/behavior_store.hpp"
 #include "tools/manager/debugger.hpp"
 #include "tools/manager/frame_tap.hpp"
+#include "tools/manager/game_panel.hpp"
 #include "tools/manager/json_view.hpp"
 #include "tools/manager/sim_panel.hpp"
 
@@ -100,6 +101,10 @@ bool ManagerSession::start(std::string& error, std::string& note) {
     }
   }
   if (host_.simulator) sim_ = std::make_unique<SimPanel>(*host_.simulator, options_.speed);
+  // The game, wherever the host gave the engine a GameController link (and, in a simulated game,
+  // the simulated GameController with it).
+  if (auto* link = host_.engine.services().find<gamecontroller::RobotLink>())
+    game_ = std::make_unique<GamePanel>(*link, host_.engine.services().find<platform::sim::SimGame>(), host_.engine.clock());
   listen_to_behaviors();
   debugger_ = std::make_unique<Debugger>(static_cast<std::int64_t>(options_.heartbeat_s * 1e9));
   debugger_->publish();
@@ -110,6 +115,7 @@ bool ManagerSession::start(std::string& error, std::string& note) {
   parts.behaviors = store_.get();
   parts.frames = frames_.get();
   parts.sim = sim_.get();
+  parts.game = game_.get();
   parts.debugger = debugger_.get();
   parts.backend = host_.backend;
   if (BehaviorLibrary* lib = host_.library) parts.behaviors_generation = [lib] { return lib->generation(); };
@@ -139,7 +145,9 @@ void ManagerSession::boundary() {
     event("reload", {{"generation", generation_}});
   }
   if (frames_ && host_.robot) frames_->capture(*host_.robot);
-  if (sim_) sim_->publish([this](const char* type, const nlohmann::json& fields) { event(type, fields); });
+  const auto say = [this](const char* type, const nlohmann::json& fields) { event(type, fields); };
+  if (sim_) sim_->publish(say);
+  if (game_) game_->publish(say);
   debugger_->publish();  // before the state: a reader of the new state sees this one too
   channel_.publish(host_.engine);
 }

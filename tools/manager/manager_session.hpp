@@ -37,6 +37,7 @@ namespace activa::manager {
 class BehaviorStore;
 class Debugger;
 class FrameTap;
+class GamePanel;
 class SimPanel;
 
 struct ManagerOptions {
@@ -89,6 +90,7 @@ class ManagerSession {
   ManagerChannel& channel() { return channel_; }
   FrameTap* frames() { return frames_.get(); }
   SimPanel* sim() { return sim_.get(); }
+  GamePanel* game() { return game_.get(); }
   BehaviorStore* behaviors() { return store_.get(); }
 
  private:
@@ -98,6 +100,7 @@ class ManagerSession {
   std::unique_ptr<BehaviorStore> store_;
   std::unique_ptr<FrameTap> frames_;
   std::unique_ptr<SimPanel> sim_;
+  std::unique_ptr<GamePanel> game_;
   std::unique_ptr<Debugger> debugger_;
   bool held_ = false;  // the last may_step() held the loop at a breakpoint
   std::unique_ptr<ManagerServer> server_;

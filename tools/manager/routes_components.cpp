@@ -26,12 +26,14 @@ void ManagerServer::Impl::routes() {
            {"version", 1},
            {"backend", parts.backend},
            {"docs", "docs/manager-api.md"},
-           {"has", {{"behaviors", parts.behaviors != nullptr}, {"cameras", parts.frames != nullptr}, {"sim", parts.sim != nullptr}}}});
+           {"has", {{"behaviors", parts.behaviors != nullptr}, {"cameras", parts.frames != nullptr}, {"sim", parts.sim != nullptr},
+                   {"game", parts.game != nullptr}}}});
   });
   web_routes();
   component_routes();
   file_routes();
   sim_routes();
+  game_routes();
   camera_routes();
   stream_routes();
   debug_routes();

@@ -41,7 +41,11 @@ GameSession::~GameSession() {
   if (link_) link_->stop();
 }
 
-void GameSession::attach(Engine& engine) { engine.provide<gc::RobotLink>(link_.get()); }
+// The simulated GameController too, for whoever presses its buttons (the Manager).
+void GameSession::attach(Engine& engine) {
+  engine.provide<gc::RobotLink>(link_.get());
+  engine.provide<platform::sim::SimGame>(game_.get());
+}
 
 void GameSession::before_cycle(platform::sim::Simulator& sim, platform::EventLog* log) {
   if (!game_) return;  // listening: the link's own thread

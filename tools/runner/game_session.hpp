@@ -40,7 +40,7 @@ class GameSession {
   platform::sim::SimGame* game() { return game_.get(); }
   const platform::sim::SimGame* game() const { return game_.get(); }
 
-  // Gives the engine the link (before the tree starts).
+  // Gives the engine the link and the simulated GameController (before the tree starts).
   void attach(Engine& engine);
   // Before every engine cycle: the simulated GameController, then the robot's network side.
   void before_cycle(platform::sim::Simulator& sim, platform::EventLog* log);
