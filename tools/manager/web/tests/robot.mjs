@@ -17,12 +17,14 @@ export class Robot {
     this.lines = [];
   }
 
-  // Starts the process and waits for the URL it prints; `port` 0: any free one.
-  async start({ port = 0, token = TOKEN } = {}) {
+  // Starts the process and waits for the URL it prints; `port` 0: any free one; `args` go to
+  // `activa sim` after the usual ones (e.g. --game).
+  async start({ port = 0, token = TOKEN, args = this.args || [] } = {}) {
+    this.args = args;
     writeFileSync(join(this.dir, 'token'), `${token}\n`);
     const bin = process.env.ACTIVA_BIN || join(root, 'build/activa');
     this.proc = spawn(bin, ['sim', '--seed', String(SEED), '--duration', '900', '--manager', `127.0.0.1:${port}`,
-      '--manager-token-file', join(this.dir, 'token'), '--behaviors', join(this.dir, 'behaviors'), '--out', join(this.dir, 'out')],
+      '--manager-token-file', join(this.dir, 'token'), '--behaviors', join(this.dir, 'behaviors'), '--out', join(this.dir, 'out'), ...args],
     { cwd: root, stdio: ['ignore', 'pipe', 'pipe'] });
     this.exited = new Promise((r) => this.proc.on('exit', r));
     const url = await new Promise((resolveUrl, reject) => {
@@ -85,13 +87,15 @@ export class Robot {
   }
 }
 
-// `robot`: started before the test, stopped after; `errors`: the page's console errors.
+// `robot`: started before the test (with `robotArgs`, set by test.use), stopped after;
+// `errors`: the page's console errors.
 export const test = base.extend({
-  robot: async ({}, use) => {
+  robotArgs: [[], { option: true }],
+  robot: async ({ robotArgs }, use) => {
     const dir = mkdtempSync(join(tmpdir(), 'activa-web-'));
     cpSync(join(root, 'behaviors'), join(dir, 'behaviors'), { recursive: true });
     const robot = new Robot(dir);
-    await robot.start();
+    await robot.start({ args: robotArgs });
     await use(robot);
     await robot.stop();
     rmSync(dir, { recursive: true, force: true });
