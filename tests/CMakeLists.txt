@@ -22,3 +22,11 @@ foreach(area IN LISTS areas)
   endif()
   gtest_discover_tests(${target} WORKING_DIRECTORY ${ACTIVA_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The schema as an editor sees it: ajv in strict mode over the schema and the test files
+# (tests/schema/ajv_check.mjs; `npm ci` there, run by tools/install-deps.sh). Skipped, with the
+# reason in the output, when node or the packages are missing.
+add_test(NAME schema_ajv_strict
+  COMMAND sh -c "command -v node >/dev/null 2>&1 || { echo 'SKIPPED: node is not installed'; exit 77; }; exec node tests/schema/ajv_check.mjs"
+  WORKING_DIRECTORY ${ACTIVA_SOURCE_DIR})
+set_tests_properties(schema_ajv_strict PROPERTIES SKIP_RETURN_CODE 77)

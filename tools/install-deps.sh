@@ -40,3 +40,11 @@ web="$(dirname "$0")/manager/web"
 if [ -f "$web/package-lock.json" ] && { [ ! -d "$web/node_modules" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; }; then
   (cd "$web" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund)
 fi
+
+# The schema test runs ajv (strict) as editors do: the pinned ajv and yaml, if node is there
+# (without it the test reports itself skipped). Again only when the lock file changed.
+schema_dir="$(dirname "$0")/../tests/schema"
+if command -v npm >/dev/null 2>&1 &&
+   [ ! -f "$schema_dir/node_modules/.package-lock.json" -o "$schema_dir/package-lock.json" -nt "$schema_dir/node_modules/.package-lock.json" ]; then
+  (cd "$schema_dir" && npm ci --no-audit --no-fund --loglevel=error)
+fi

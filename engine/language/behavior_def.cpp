@@ -161,6 +161,7 @@ class Parser {
     if (!is_param && n.IsScalar()) {  // shorthand output: a Lua expression giving a number
       *expr = n.Scalar();
       *expr_mark = text_mark(n);
+      if (expr->find_first_not_of(" \t\n") == std::string::npos) error(n, "output '" + name + "' needs a Lua expression");
       return p;
     }
     std::string type = "number";

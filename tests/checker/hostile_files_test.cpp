@@ -3,6 +3,11 @@
 // silently accepted as nonsense.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "engine/core/engine.hpp"
 #include "engine/language/behavior_library.hpp"
 #include "engine/language/limits.hpp"
@@ -13,10 +18,11 @@ namespace activa::test {
 namespace {
 
 struct Case {
-  const char* what;
+  const char* what;  // or the file's name
   std::string text;
   std::string where;    // "line:col" of the only finding
   std::string message;  // a part of its message
+  std::string file = {};
 };
 
 
@@ -26,39 +32,15 @@ std::string many_or_terms(int n) {
   return s;
 }
 
-const std::vector<Case>& cases() {
-  static const std::vector<Case> c = {
-      {"an output named state", "component: R\noutputs:\n  state: \"1\"\ninitial: A\nstates:\n  A: {}\n", "3:3",
-       "output 'state' is reserved: every state machine has the outputs state and state_time"},
-      {"an output named state_time", "component: R\noutputs:\n  state_time: {type: bool, value: \"true\"}\ninitial: A\nstates:\n  A: {}\n",
-       "3:3", "output 'state_time' is reserved"},
-      {"for: beyond a day", "component: H\ninitial: A\nstates:\n  A:\n    transitions: [{to: A, when: \"true\", for: 1e12}]\n", "5:46",
-       "states.A.transitions[0].for must be at most 86400, not a number (1e+12)"},
-      {"rate_hz near zero", "component: H\nrate_hz: 1e-12\ninitial: A\nstates:\n  A: {}\n", "2:10",
-       "rate_hz must be at least 0.001, not a number (1e-12)"},
-      {"rate_hz huge", "component: H\nrate_hz: 1e300\ninitial: A\nstates:\n  A: {}\n", "2:10", "rate_hz must be at most 10000"},
-      {"$rate_hz near zero", "component: H\ninitial: A\nstates:\n  A:\n    activate: {CheckSensor: {$rate_hz: 1e-9}}\n", "5:40",
-       "$rate_hz must be at least 0.001"},
+// tests/data/structural/: what the schema rejects as well (tests/schema/ajv_check.mjs runs them
+// through ajv), each file's first line "# expect LINE:COL MESSAGE"; and generated or
+// YAML-level cases.
+std::vector<Case> cases() {
+  std::vector<Case> c = {
       {"a list as a state name", "component: L\ninitial: A\nstates:\n  A: {}\n  [x, y]: {}\n", "5:3",
        "a key in states must be a name, not a list or a mapping"},
       {"a mapping as an input name", "component: L\ninitial: A\nstates:\n  A:\n    activate: {CheckMotor: {{a: 1}: 0.5}}\n", "5:29",
        "a key in an activation entry must be a name"},
-      {"duplicate enum values", "component: D\nparams:\n  m: {type: enum, values: [a, b, a], default: a}\ninitial: A\nstates:\n  A: {}\n",
-       "3:27", "params.m.values lists a value twice"},
-      {"an unknown $ key", "component: U\ninitial: A\nstates:\n  A:\n    activate: {CheckMotor: {$rate: 5, speed: 0.5}}\n", "5:29",
-       "unknown key '$rate' in states.A.activate.CheckMotor (expected $rate_hz, $restart, $role or an input)"},
-      {"no states", "component: E\ninitial: A\nstates: {}\n", "3:9", "states needs at least 1 entry"},
-      {"empty states", "component: E\ninitial: A\nstates:\n", "3:1", "states must be a mapping, not empty"},
-      {"values on a number", "component: V\nparams:\n  p: {type: number, values: [a]}\ninitial: A\nstates:\n  A: {}\n", "3:13",
-       "params.p.type must be enum where values: is given"},
-      {"a bool default that is a number", "component: V\nparams:\n  p: {type: bool, default: 3}\ninitial: A\nstates:\n  A: {}\n",
-       "3:28", "params.p.default must be true/false, not a number (3)"},
-      {"a number default that is a string", "component: V\nparams:\n  p: {default: \"x\"}\ninitial: A\nstates:\n  A: {}\n", "3:16",
-       "params.p.default must be a number, not a string ('x')"},
-      {"an empty guard", "component: W\ninitial: A\nstates:\n  A:\n    transitions: [{to: A, when: \"\"}]\n", "5:33",
-       "states.A.transitions[0].when must not be empty"},
-      {"a blank guard", "component: W\ninitial: A\nstates:\n  A:\n    transitions: [{to: A, when: \"   \"}]\n", "5:33",
-       "states.A.transitions[0].when must not be empty"},
       {"a guard of 8000 terms (quadratic in Lua's parser)",
        "component: Q\ninitial: A\nstates:\n  A:\n    activate: {CheckSensor: {}}\n    transitions:\n      - {to: A, when: \"" +
            many_or_terms(8000) + "\"}\n",
@@ -70,12 +52,26 @@ const std::vector<Case>& cases() {
        }(),
        "4:3", "states has more than 1000 entries (the limit)"},
   };
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(data_file("structural"))) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    std::ifstream in(f);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string t = text.str();
+    const std::string first = t.substr(0, t.find('\n'));
+    EXPECT_EQ(first.rfind("# expect ", 0), 0u) << f;
+    const std::size_t sp = first.find(' ', 9);
+    c.push_back({nullptr, t, first.substr(9, sp - 9), first.substr(sp + 1)});
+    c.back().file = f.filename().string();
+  }
   return c;
 }
 
 TEST(HostileFiles, EachIsRejectedOnceAtItsPosition) {
   for (const auto& c : cases()) {
-    SCOPED_TRACE(c.what);
+    SCOPED_TRACE(c.what ? c.what : c.file.c_str());
     const Diagnostics d = check_text(c.text, "h.yaml");
     ASSERT_EQ(d.size(), 1u) << to_text(d);
     EXPECT_TRUE(d.front().is_error());
@@ -88,7 +84,7 @@ TEST(HostileFiles, EachIsRejectedOnceAtItsPosition) {
 // still refuse every one of them.
 TEST(HostileFiles, TheCheckerRejectsThemWithoutTheSchemaToo) {
   for (const auto& c : cases()) {
-    SCOPED_TRACE(c.what);
+    SCOPED_TRACE(c.what ? c.what : c.file.c_str());
     const CheckedSet set = check_behaviors({{"h.yaml", c.text}}, Catalogue::registered(), false);
     EXPECT_TRUE(has_errors(set.diagnostics)) << c.text.substr(0, 200);
   }

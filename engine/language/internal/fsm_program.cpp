@@ -77,8 +77,8 @@ class Compiler {
     for (std::size_t i = 0; i < def_.states.size(); ++i) state_indices_.emplace(def_.states[i].name, static_cast<int>(i));
     for (const auto& o : def_.outputs)
       if (o.spec.name == "state" || o.spec.name == "state_time")
-        d_.push_back(error_at(o.mark, "output '" + o.spec.name +
-                                          "' is reserved: every state machine has the outputs state and state_time"));
+        structural(error_at(o.mark, "output '" + o.spec.name +
+                                        "' is reserved: every state machine has the outputs state and state_time"));
 
     bool lua_ran = false;
     if (characters(def_.lua) > limits::kMaxLuaBlockChars) {

@@ -250,11 +250,23 @@ std::vector<const ordered*> children(const ordered& root, const std::vector<cons
   for (const ordered* s : at) {
     if (index) {
       if (s->contains("items")) out.push_back(&(*s)["items"]);
-    } else if (s->contains("properties") && (*s)["properties"].contains(key)) {
-      out.push_back(&(*s)["properties"][key]);
-    } else if (s->contains("additionalProperties") && (*s)["additionalProperties"].is_object()) {
-      out.push_back(&(*s)["additionalProperties"]);
+      continue;
     }
+    bool matched = false;
+    if (s->contains("patternProperties"))
+      for (const auto& [pattern, sub] : (*s)["patternProperties"].items()) {
+        try {
+          if (sub.is_object() && std::regex_search(key, std::regex(pattern))) {
+            out.push_back(&sub);
+            matched = true;
+          }
+        } catch (const std::regex_error&) {
+        }
+      }
+    if (s->contains("properties") && (*s)["properties"].contains(key))
+      out.push_back(&(*s)["properties"][key]);
+    else if (!matched && s->contains("additionalProperties") && (*s)["additionalProperties"].is_object())
+      out.push_back(&(*s)["additionalProperties"]);
   }
   // Typed variants (in branches) first: they say more than the property's plain description.
   std::stable_partition(out.begin(), out.end(), [&](const ordered* c) {
@@ -376,7 +388,14 @@ class Reporter {
     };
 
     if (pattern_key) {  // a key no schema allows, e.g. an unknown "$..." in an activation
+      if (!false_pattern(l, quoted_in(what))) return false;  // its own subschema's error says more
       pattern_keys(l, in, quoted_in(what));
+    } else if (what.rfind("Target should not validate against schema specified in 'not'", 0) == 0) {
+      // {"not": {}} under a pattern: a reserved name; the schema's description says why.
+      const ordered* reserved = nullptr;
+      for (const ordered* s : l.schemas)
+        if (!reserved && s->contains("not") && s->contains("description")) reserved = s;
+      add(key_mark(l.ptr), name + " is " + (reserved ? purpose(reserved) : std::string("not allowed here")));
     } else if (what.rfind("Object contains a property that could not be validated", 0) == 0) {
       unknown_keys(l, in, quoted_in(what));
     } else if (what.rfind("Missing required property", 0) == 0) {
@@ -475,6 +494,14 @@ class Reporter {
           any = true;
         }
     if (!any) add(value_mark(l.ptr), "unknown key '" + first + "'" + in + expected);
+  }
+
+  // Whether `pattern` is one of the patternProperties whose schema is false (no error of its own).
+  static bool false_pattern(const Location& l, const std::string& pattern) {
+    for (const ordered* s : l.schemas)
+      if (s->contains("patternProperties") && (*s)["patternProperties"].contains(pattern))
+        return (*s)["patternProperties"][pattern].is_boolean();
+    return false;
   }
 
   // Keys matching a pattern whose schema is false.
