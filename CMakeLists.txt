@@ -12,6 +12,7 @@ endif()
 option(ACTIVA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ACTIVA_TSAN "Build with ThreadSanitizer (tools/test.sh builds only the manager tests so)" OFF)
 option(ACTIVA_BUILD_BENCH "Build build/activa_bench" ON)
+option(ACTIVA_FUZZ "Build the libFuzzer targets in fuzz/ (clang; tools/fuzz.sh builds them so)" OFF)
 
 # Warnings are errors for our code only; third-party headers come in as SYSTEM includes.
 add_library(activa_warnings INTERFACE)
@@ -23,6 +24,14 @@ if(ACTIVA_SANITIZE)
   # Sanitizer instrumentation makes GCC 12 report std::regex internals (through valijson) as
   # maybe-uninitialized; the release build keeps the warning.
   target_compile_options(activa_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ACTIVA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ACTIVA_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for libFuzzer in every library the targets reach; the targets link the fuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(ACTIVA_TSAN)
@@ -76,6 +85,7 @@ add_subdirectory(tools)
 
 enable_testing()
 include(GoogleTest)
+add_subdirectory(fuzz)
 add_subdirectory(tests)
 if(ACTIVA_BUILD_BENCH)
   add_subdirectory(bench)

@@ -11,6 +11,7 @@ pkgs=(
   nlohmann-json3-dev libvalijson-dev  # JSON Schema validation of behaviour files
   libcli11-dev             # command line of build/activa
   libcpp-httplib-dev       # the Manager's HTTP server and the client of activa push / status
+  clang libclang-rt-14-dev # the fuzz targets (fuzz/, tools/fuzz.sh): libFuzzer with ASan and UBSan
 )
 missing=()
 for p in "${pkgs[@]}"; do

@@ -3,7 +3,8 @@
 # and an AddressSanitizer + UBSan build (build-asan/); then the tests of what crosses threads
 # (the Manager's server hands commands and snapshots to the control loop; the file watcher
 # stages reloads) a third time under ThreadSanitizer (build-tsan/, only the targets they need);
-# and the Manager's web pages in chromium against build/. Exits non-zero on any failure.
+# the Manager's web pages in chromium against build/; and the fuzz targets for 20 s each
+# (build-fuzz/). Exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
@@ -28,3 +29,7 @@ export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/to
 build-tsan/tests/activa_manager_tests
 build-tsan/tests/activa_behavior_tests --gtest_filter='*Reload*'
 build-tsan/tests/activa_runner_tests --gtest_filter='Host.*'  # the file watcher's thread
+# Every kind of file and datagram from a user or the network, fuzzed for a short bounded time
+# (clang, libFuzzer, ASan + UBSan; the libraries only): a regression shows here. tools/fuzz.sh
+# with a longer time is the real search.
+bash tools/fuzz.sh "${ACTIVA_FUZZ_SECONDS:-20}"

@@ -129,7 +129,6 @@ class Engine {
   std::vector<unsigned char> placed_, visiting_;
   bool order_dirty_ = true;
   bool unwired_ = true;
-  int depth_ = 0;  // nesting of hold/unhold, to rebuild only once
   std::uint64_t cycle_ = 0;
   std::uint64_t cycle_overruns_ = 0;
   int writer_ = Component::kWrittenByNobody;

@@ -1,0 +1,40 @@
+# Fuzz targets (issue 10): one file per kind of user file, each a libFuzzer entry point.
+#   -DACTIVA_FUZZ=ON (clang): fuzz_<target>, with -fsanitize=fuzzer,address,undefined;
+#     tools/fuzz.sh builds them (target activa_fuzzers) and runs each with its seed folders.
+#   otherwise: fuzz_<target>_replay runs the same entry point over fuzz/regressions/<target>/
+#     (the crash inputs fuzzing found) and the seed folders, as a ctest test.
+set(fuzz_targets behavior_check behavior_run gamecontroller)
+set(behavior_seeds behaviors tests/data examples)
+set(fuzz_seeds_behavior_check ${behavior_seeds})
+set(fuzz_seeds_behavior_run ${behavior_seeds})
+set(fuzz_seeds_gamecontroller fuzz/seeds/gamecontroller)
+
+set(fuzz_libs activa_language activa_platform activa_vision
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,activa_primitives>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,activa_examples>")
+
+if(ACTIVA_FUZZ)
+  add_custom_target(activa_fuzzers)
+  # For tools/fuzz.sh: the targets, and each one's seed folders.
+  list(JOIN fuzz_targets " " names)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/targets.txt "${names}\n")
+endif()
+foreach(t IN LISTS fuzz_targets)
+  set(dirs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
+  foreach(s IN LISTS fuzz_seeds_${t})
+    list(APPEND dirs ${ACTIVA_SOURCE_DIR}/${s})
+  endforeach()
+  if(ACTIVA_FUZZ)
+    list(JOIN dirs " " seeds)
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seeds_${t}.txt "${seeds}\n")
+    add_executable(fuzz_${t} ${t}.cpp)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(activa_fuzzers fuzz_${t})
+    set(exe fuzz_${t})
+  else()
+    add_executable(fuzz_${t}_replay ${t}.cpp replay_main.cpp)
+    set(exe fuzz_${t}_replay)
+    add_test(NAME fuzz_replay_${t} COMMAND ${exe} ${dirs})
+  endif()
+  target_include_directories(${exe} PRIVATE ${ACTIVA_SOURCE_DIR})
+  target_link_libraries(${exe} PRIVATE ${fuzz_libs} activa_warnings)
+endforeach()

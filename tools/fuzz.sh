@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Fuzzes every kind of file and datagram activa reads from a user or the network (fuzz/*.cpp):
+# builds the libFuzzer targets with clang, ASan and UBSan in build-fuzz/ and runs each for
+# SECONDS (default 60) from its seed folders and its regression inputs. A crash, a hang
+# (-timeout) or a memory blow-up (-rss_limit_mb) stops that target and leaves the input in
+# build-fuzz/findings/TARGET/; copy it to fuzz/regressions/TARGET/ to keep it as a test (every
+# build replays those with ctest). Prints executions per target; exits non-zero on a finding.
+#   tools/fuzz.sh [SECONDS] [TARGET...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+secs=${1:-60}
+shift || true
+jobs=$(nproc)
+if ! command -v clang++ >/dev/null; then
+  echo "fuzz: clang++ is missing (apt-get install clang libclang-rt-14-dev; tools/install-deps.sh does it)" >&2
+  exit 1
+fi
+cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DACTIVA_FUZZ=ON -DACTIVA_BUILD_BENCH=OFF \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" >/dev/null
+cmake --build build-fuzz -j"$jobs" --target activa_fuzzers
+targets=("$@")
+if ((${#targets[@]} == 0)); then
+  read -r -a targets < build-fuzz/fuzz/targets.txt
+fi
+status=0
+for t in "${targets[@]}"; do
+  corpus=build-fuzz/corpus/$t findings=build-fuzz/findings/$t
+  mkdir -p "$corpus" "$findings"
+  read -r -a seeds < "build-fuzz/fuzz/seeds_$t.txt"
+  log=build-fuzz/fuzz_$t.log
+  # New inputs go to the first folder (the build's corpus); the seeds are only read.
+  if build-fuzz/fuzz/fuzz_"$t" "$corpus" "${seeds[@]}" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
+       -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1; then
+    result=ok
+  else
+    result="FINDING (see $log and $findings/)"
+    status=1
+  fi
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
+  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo '?')
+  printf 'fuzz %-16s %8s executions in %s s, coverage %s: %s\n' "$t" "$runs" "$secs" "$cov" "$result"
+done
+exit $status
