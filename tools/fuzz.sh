@@ -6,6 +6,8 @@
 # build-fuzz/findings/TARGET/; copy it to fuzz/regressions/TARGET/ to keep it as a test (every
 # build replays those with ctest). Prints executions per target; exits non-zero on a finding.
 #   tools/fuzz.sh [SECONDS] [TARGET...]
+# ACTIVA_FUZZ_SEED=N makes the search repeat itself (the same inputs in the same order; how far
+# it gets in SECONDS still depends on the machine); unset, every run searches anew.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 secs=${1:-60}
@@ -30,7 +32,8 @@ for t in "${targets[@]}"; do
   log=build-fuzz/fuzz_$t.log
   # New inputs go to the first folder (the build's corpus); the seeds are only read.
   if build-fuzz/fuzz/fuzz_"$t" "$corpus" "${seeds[@]}" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
-       -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1; then
+       -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" ${ACTIVA_FUZZ_SEED:+-seed=$ACTIVA_FUZZ_SEED} \
+       >"$log" 2>&1; then
     result=ok
   else
     result="FINDING (see $log and $findings/)"

@@ -30,6 +30,6 @@ build-tsan/tests/activa_manager_tests
 build-tsan/tests/activa_behavior_tests --gtest_filter='*Reload*'
 build-tsan/tests/activa_runner_tests --gtest_filter='Host.*'  # the file watcher's thread
 # Every kind of file and datagram from a user or the network, fuzzed for a short bounded time
-# (clang, libFuzzer, ASan + UBSan; the libraries only): a regression shows here. tools/fuzz.sh
-# with a longer time is the real search.
-bash tools/fuzz.sh "${ACTIVA_FUZZ_SECONDS:-20}"
+# (clang, libFuzzer, ASan + UBSan; the libraries only), from a fixed seed so that CI repeats
+# itself: a regression shows here. tools/fuzz.sh with a longer time is the real search.
+ACTIVA_FUZZ_SEED=${ACTIVA_FUZZ_SEED:-1} bash tools/fuzz.sh "${ACTIVA_FUZZ_SECONDS:-20}"
