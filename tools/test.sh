@@ -21,8 +21,12 @@ bash tools/web-test.sh
 sanitizer_flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DACTIVA_BUILD_BENCH=OFF)
 cmake -S . -B build-asan "${sanitizer_flags[@]}" -DACTIVA_SANITIZE=ON
 cmake --build build-asan -j"$jobs"
+# All but the acceptance run (twenty whole seeded games, 30 s in Release and about ten times that
+# under ASan): it measures how well the player plays, and every path it takes is run by the
+# shorter closed-loop tests here too.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j"$jobs"
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^Acceptance\.'
+
 cmake -S . -B build-tsan "${sanitizer_flags[@]}" -DACTIVA_TSAN=ON
 cmake --build build-tsan -j"$jobs" --target activa_manager_tests activa_behavior_tests activa_runner_tests
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tools/tsan.supp
