@@ -11,6 +11,7 @@ pkgs=(
   nlohmann-json3-dev libvalijson-dev  # JSON Schema validation of behaviour files
   libcli11-dev             # command line of build/activa
   libcpp-httplib-dev       # the Manager's HTTP server and the client of activa push / status
+  clang libclang-rt-14-dev # the fuzz targets (fuzz/, tools/fuzz.sh): libFuzzer with ASan and UBSan
 )
 missing=()
 for p in "${pkgs[@]}"; do
@@ -39,4 +40,12 @@ fi
 web="$(dirname "$0")/manager/web"
 if [ -f "$web/package-lock.json" ] && { [ ! -d "$web/node_modules" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; }; then
   (cd "$web" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund)
+fi
+
+# The schema test runs ajv (strict) as editors do: the pinned ajv and yaml, if node is there
+# (without it the test reports itself skipped). Again only when the lock file changed.
+schema_dir="$(dirname "$0")/../tests/schema"
+if command -v npm >/dev/null 2>&1 &&
+   [ ! -f "$schema_dir/node_modules/.package-lock.json" -o "$schema_dir/package-lock.json" -nt "$schema_dir/node_modules/.package-lock.json" ]; then
+  (cd "$schema_dir" && npm ci --no-audit --no-fund --loglevel=error)
 fi
