@@ -9,7 +9,8 @@
 // aborted it (a fall), or no good version of the file exists, `phase` becomes failed instead.
 // The file is (re)read at each activation: an edit that does not parse is refused, reported
 // through the engine's error path (file:line:col), and the last good version plays. A movement
-// that is playing is the robot's copy, so no reload can cut it.
+// that is playing is the robot's copy, so no reload can cut it. A trial offered through the
+// MotionLibrary (the Manager's "try") plays instead of the file at the next activation.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -97,7 +98,13 @@ struct FixMove : Component {
     const auto& choices = inputs()[static_cast<std::size_t>(input_index("movement"))].choices;
     const std::string& name = choices[static_cast<std::size_t>(movement.get())];
     MotionLibrary* lib = ctx.find<MotionLibrary>();
-    MotionLibrary::Loaded m = (lib ? *lib : own_).load(name, robot);
+    MotionLibrary& library = lib ? *lib : own_;
+    // A trial the Manager offered plays instead of the file, once.
+    MotionLibrary::Loaded m;
+    if (auto trial = library.take_trial())
+      m.sequence = std::move(trial);
+    else
+      m = library.load(name, robot);
     sequence_ = m.sequence;
     if (!sequence_) {
       phase.set(Phase::Failed);
@@ -118,7 +125,7 @@ struct FixMove : Component {
       }
     }
     // Reported once everything is set up: the engine counts and shows it, FixMove carries on.
-    if (!m.errors.empty()) throw std::runtime_error(join(m.errors));
+    if (!m.diagnostics.empty()) throw std::runtime_error(join(m.diagnostics));
   }
 
   void play(platform::Robot& robot) {
@@ -128,9 +135,9 @@ struct FixMove : Component {
     phase.set(Phase::Playing);
   }
 
-  static std::string join(const std::vector<std::string>& lines) {
+  static std::string join(const Diagnostics& d) {
     std::string s;
-    for (const auto& l : lines) s += (s.empty() ? "" : "\n") + l;
+    for (const auto& x : d) s += (s.empty() ? "" : "\n") + x.str();
     return s;
   }
 

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "platform/config.hpp"
-#include "platform/movement_file.hpp"
+#include "platform/movement_read.hpp"
 
 namespace activa::primitives {
 
@@ -15,16 +15,16 @@ MotionLibrary::Loaded MotionLibrary::load(const std::string& name, const platfor
   const std::string file = path(name);
   Entry& good = good_[name];
   std::ifstream in(file, std::ios::binary);
-  if (!in) return {good.sequence, {platform::format_error(file, 1, 1, "cannot open movement file")}};
+  if (!in) return {good.sequence, {error_at({file, 1, 1}, "cannot open movement file")}};
   std::stringstream ss;
   ss << in.rdbuf();
   std::string text = ss.str();
   // Unchanged text needs no parse: activating FixMove costs a read, not a parse.
   if (good.sequence && text == good.text) return {good.sequence, {}};
-  platform::MovementParse p = platform::parse_movement(text, file, robot);
-  if (!p.ok()) return {good.sequence, std::move(p.errors)};
+  platform::MovementRead r = platform::read_movement(text, file, robot);
+  if (!r.ok()) return {good.sequence, std::move(r.diagnostics)};
   good.text = std::move(text);
-  good.sequence = std::make_shared<const platform::JointSequence>(std::move(*p.sequence));
+  good.sequence = std::move(r.sequence);
   return {good.sequence, {}};
 }
 

@@ -1,13 +1,20 @@
 // Where FixMove finds its movement files (paper 5.2.3), and the last good version of each.
 // A host may provide one as a service (engine.provide<MotionLibrary>) to use another folder;
 // without it FixMove reads platform::motions_dir().
+//
+// Hot reload: every activation of FixMove reads the file again, so a saved edit plays at the
+// next activation without a restart; an edit that does not parse is refused and the last good
+// version plays. A play in progress is the robot's own copy, so no reload cuts it.
+//
+// A trial (the Manager's "try it on the robot", paper 6.3): a sequence that is in no file yet,
+// offered for the next activation of FixMove only, whatever its `movement` input says.
 #pragma once
 
 #include <map>
 #include <memory>
 #include <string>
-#include <vector>
 
+#include "engine/files/diagnostic.hpp"
 #include "platform/robot.hpp"
 
 namespace activa::primitives {
@@ -21,11 +28,16 @@ class MotionLibrary {
 
   struct Loaded {
     std::shared_ptr<const platform::JointSequence> sequence;  // null if no good version was ever read
-    std::vector<std::string> errors;                          // "file:line:col: error: ..." of a refused file
+    Diagnostics diagnostics;                                  // of a refused file, file:line:col
   };
   // Reads <dir>/<name>.mov and parses it against the robot's joints. An edit that does not
   // parse is refused: the errors come back with the last good version, which stays.
   Loaded load(const std::string& name, const platform::Robot& robot);
+
+  // Control loop only (the Manager posts its trials to run there).
+  void offer_trial(std::shared_ptr<const platform::JointSequence> seq) { trial_ = std::move(seq); }
+  std::shared_ptr<const platform::JointSequence> take_trial() { return std::move(trial_); }
+  bool has_trial() const { return trial_ != nullptr; }
 
  private:
   struct Entry {
@@ -34,6 +46,7 @@ class MotionLibrary {
   };
   std::string dir_;
   std::map<std::string, Entry> good_;
+  std::shared_ptr<const platform::JointSequence> trial_;
 };
 
 }  // namespace activa::primitives

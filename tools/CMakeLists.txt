@@ -2,6 +2,8 @@
 file(GLOB manager_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/manager/*.cpp)
 add_library(activa_manager STATIC ${manager_srcs})
 target_include_directories(activa_manager PUBLIC ${ACTIVA_SOURCE_DIR})
+# FixMove's MotionLibrary, which the movement tool shares, comes from activa_primitives: every
+# program links that whole (activa_all), so it is not named here (twice would be refused).
 target_link_libraries(activa_manager PUBLIC activa_language activa_platform activa_vision
   PRIVATE PkgConfig::HTTPLIB activa_warnings)
 # The web pages it serves, bundled from tools/manager/web (manager/web/CMakeLists.txt).

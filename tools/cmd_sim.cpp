@@ -19,6 +19,7 @@ struct SimArgs {
   double duration = 120;
   std::string out = "out";
   std::vector<std::string> behaviors;
+  std::string motions;
   std::string root = "Game";
   bool game = false;              // the simulated GameController runs a half
   std::string gamecontroller;     // "sim" (as --game) or "listen" (a real one on the network)
@@ -94,6 +95,7 @@ int run(const SimArgs& a) {
     };
   if (listen) o.run.realtime = true;  // a real GameController keeps the wall clock
   o.behaviors = a.behaviors;
+  o.motions = a.motions;
   o.root = a.root;
   o.watch = !a.no_watch;
   o.stop_at_first_goal = a.until_goal;
@@ -147,6 +149,7 @@ const CommandRegistrar reg([](CLI::App& app) {
   sub->add_option("--duration", a->duration, "simulated seconds of a random start")->capture_default_str();
   sub->add_option("--out", a->out, "folder for run.jsonl, replay.png and replay/")->capture_default_str();
   sub->add_option("--behaviors", a->behaviors, "behaviour folders or files (default: behaviors/)");
+  sub->add_option("--motions", a->motions, "folder of FixMove's movement files (default: motions/)");
   sub->add_option("--root", a->root, "component the root activates")->capture_default_str();
   sub->add_option("--frames-every", a->frames_every, "save a camera frame PNG every N simulated seconds");
   sub->add_flag("--game", a->game, "play a half against the simulated GameController (initial, ready, set, playing)");

@@ -20,6 +20,7 @@
 #include "engine/language/fsm_component.hpp"
 #include "platform/sim/scenario.hpp"
 #include "platform/sim/simulator.hpp"
+#include "primitives/motion_library.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tools/manager/manager_client.hpp"
 #include "tools/manager/manager_session.hpp"
@@ -34,6 +35,7 @@ struct ManagedSimOptions {
   bool simulator = true;  // false: a host without simulator controls (as a replay would be)
   manager::ServerOptions server;
   double heartbeat_s = 5;  // breakpoints are released when no client was heard for this long
+  const char* root = "Player";  // what the host starts (a still robot: "Inertial"); not a std::string: GCC 12 warns about such aggregates
 };
 
 struct ManagedSim {
@@ -43,6 +45,8 @@ struct ManagedSim {
   // on_stop hooks still command the robot) before the simulator goes.
   TempDir dir;
   std::string behaviors;
+  std::string motions;  // a copy of motions/, FixMove's and the Manager's movement files
+  std::unique_ptr<primitives::MotionLibrary> library_of_motions;
   std::unique_ptr<platform::sim::Simulator> sim;
   BehaviorEvents events;
   tools::EngineHost host{EngineOptions{100.0}};
@@ -56,6 +60,10 @@ struct ManagedSim {
   explicit ManagedSim(Options o) {
     behaviors = dir.file("behaviors");
     std::filesystem::copy(ACTIVA_SOURCE_DIR "/behaviors", behaviors);
+    motions = dir.file("motions");
+    std::filesystem::copy(ACTIVA_SOURCE_DIR "/motions", motions);
+    library_of_motions = std::make_unique<primitives::MotionLibrary>(motions);
+    engine.provide(library_of_motions.get());
     const Diagnostics d = host.load_behaviors({behaviors});
     EXPECT_FALSE(has_errors(d)) << to_text(d);
     library = host.library();
@@ -68,7 +76,7 @@ struct ManagedSim {
       transitions.push_back(c.name() + ": " + from + " -> " + to);
     };
     engine.provide(&events);
-    host.start(*engine.find("Player"), 0);
+    host.start(*engine.find(o.root), 0);
     manager::ManagerOptions m;
     m.listen.port = 0;  // any free port: tests never collide
     m.token = kToken;

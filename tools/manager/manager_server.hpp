@@ -22,6 +22,8 @@ namespace activa::manager {
 class BehaviorStore;
 class Debugger;
 class FrameTap;
+class MovementStore;
+class MovementTrial;
 class SimPanel;
 
 // What the server serves; everything but the channel is optional (its endpoints answer 404).
@@ -31,6 +33,8 @@ struct ServerParts {
   FrameTap* frames = nullptr;
   SimPanel* sim = nullptr;  // sim backend only
   Debugger* debugger = nullptr;  // breakpoints, pause and step (docs/manager-api.md)
+  MovementStore* movements = nullptr;  // the fixed-movement tool's files
+  MovementTrial* trial = nullptr;      // trying a movement through FixMove
   std::function<std::uint64_t()> behaviors_generation;  // any thread: reloads applied so far
   std::string backend = "sim";
 };

@@ -9,10 +9,13 @@
 #include "engine/core/engine.hpp"
 #include "engine/language/behavior_library.hpp"
 #include "platform/sim/simulator.hpp"
+#include "primitives/motion_library.hpp"
 #include "tools/manager/behavior_store.hpp"
 #include "tools/manager/debugger.hpp"
 #include "tools/manager/frame_tap.hpp"
 #include "tools/manager/json_view.hpp"
+#include "tools/manager/movement_store.hpp"
+#include "tools/manager/movement_trial.hpp"
 #include "tools/manager/sim_panel.hpp"
 
 namespace activa::manager {
@@ -44,6 +47,7 @@ ManagerSession::~ManagerSession() {
   if (server_) server_->stop();  // no thread reads the parts below once they go
   if (observing_) host_.engine.provide<perception::PerceptionObserver>(nullptr);
   if (events_ == &own_events_) host_.engine.provide<BehaviorEvents>(nullptr);
+  if (own_motions_) host_.engine.provide<primitives::MotionLibrary>(nullptr);
   if (events_ && events_ != &own_events_) *events_ = previous_;
   // The Manager leaves nothing behind: its holds (whose on_stop hooks still have their robot
   // now), its overrides and its rates.
@@ -77,6 +81,28 @@ void ManagerSession::listen_to_behaviors() {
   };
 }
 
+// The movement files FixMove plays: the host's MotionLibrary if it has one, so that a save is
+// what the next activation reads and a trial goes to the FixMove that plays. Joint limits are
+// the simulated robot's, else the shipped Nao config's.
+void ManagerSession::serve_movements() {
+  auto* lib = host_.engine.services().find<primitives::MotionLibrary>();
+  if (!lib) {
+    own_motions_ = std::make_unique<primitives::MotionLibrary>();
+    lib = own_motions_.get();
+    host_.engine.provide(lib);
+  }
+  platform::RobotConfig robot;
+  if (host_.simulator) {
+    robot = host_.simulator->setup().robot;
+  } else {
+    auto cfg = platform::load_robot_config(platform::default_robot_config_path());
+    if (!cfg.ok()) return;  // no limits to check against: no movement routes
+    robot = *cfg.value;
+  }
+  movements_ = std::make_unique<MovementStore>(lib->dir(), std::move(robot));
+  if (host_.robot) trial_ = std::make_unique<MovementTrial>(host_.engine, *lib, host_.robot, host_.simulator);
+}
+
 bool ManagerSession::start(std::string& error, std::string& note) {
   if (!options_.token_file.empty()) {
     auto t = read_token_file(options_.token_file, error);
@@ -101,6 +127,7 @@ bool ManagerSession::start(std::string& error, std::string& note) {
   }
   if (host_.simulator) sim_ = std::make_unique<SimPanel>(*host_.simulator, options_.speed);
   listen_to_behaviors();
+  serve_movements();
   debugger_ = std::make_unique<Debugger>(static_cast<std::int64_t>(options_.heartbeat_s * 1e9));
   debugger_->publish();
   channel_.publish(host_.engine);  // readers never see "nothing yet" once the server answers
@@ -111,6 +138,8 @@ bool ManagerSession::start(std::string& error, std::string& note) {
   parts.frames = frames_.get();
   parts.sim = sim_.get();
   parts.debugger = debugger_.get();
+  parts.movements = movements_.get();
+  parts.trial = trial_.get();
   parts.backend = host_.backend;
   if (BehaviorLibrary* lib = host_.library) parts.behaviors_generation = [lib] { return lib->generation(); };
   ServerOptions so = options_.server;
@@ -139,6 +168,7 @@ void ManagerSession::boundary() {
     event("reload", {{"generation", generation_}});
   }
   if (frames_ && host_.robot) frames_->capture(*host_.robot);
+  if (trial_) trial_->boundary();
   if (sim_) sim_->publish([this](const char* type, const nlohmann::json& fields) { event(type, fields); });
   debugger_->publish();  // before the state: a reader of the new state sees this one too
   channel_.publish(host_.engine);

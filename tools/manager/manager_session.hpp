@@ -31,12 +31,17 @@ class Robot;
 namespace activa::platform::sim {
 class Simulator;
 }
+namespace activa::primitives {
+class MotionLibrary;
+}
 
 namespace activa::manager {
 
 class BehaviorStore;
 class Debugger;
 class FrameTap;
+class MovementStore;
+class MovementTrial;
 class SimPanel;
 
 struct ManagerOptions {
@@ -89,6 +94,8 @@ class ManagerSession {
   ManagerChannel& channel() { return channel_; }
   FrameTap* frames() { return frames_.get(); }
   SimPanel* sim() { return sim_.get(); }
+  MovementStore* movements() { return movements_.get(); }
+  MovementTrial* trial() { return trial_.get(); }
   BehaviorStore* behaviors() { return store_.get(); }
 
  private:
@@ -99,9 +106,13 @@ class ManagerSession {
   std::unique_ptr<FrameTap> frames_;
   std::unique_ptr<SimPanel> sim_;
   std::unique_ptr<Debugger> debugger_;
+  std::unique_ptr<primitives::MotionLibrary> own_motions_;  // provided if the host has none
+  std::unique_ptr<MovementStore> movements_;
+  std::unique_ptr<MovementTrial> trial_;
   bool held_ = false;  // the last may_step() held the loop at a breakpoint
   std::unique_ptr<ManagerServer> server_;
   void listen_to_behaviors();
+  void serve_movements();
   void transition(const Component& machine, const std::string& from, const std::string& to);
   void diagnostic(const Diagnostic& d);
 

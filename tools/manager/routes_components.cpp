@@ -26,11 +26,13 @@ void ManagerServer::Impl::routes() {
            {"version", 1},
            {"backend", parts.backend},
            {"docs", "docs/manager-api.md"},
-           {"has", {{"behaviors", parts.behaviors != nullptr}, {"cameras", parts.frames != nullptr}, {"sim", parts.sim != nullptr}}}});
+           {"has", {{"behaviors", parts.behaviors != nullptr}, {"cameras", parts.frames != nullptr}, {"sim", parts.sim != nullptr},
+                    {"movements", parts.movements != nullptr}, {"trial", parts.trial != nullptr}}}});
   });
   web_routes();
   component_routes();
   file_routes();
+  movement_routes();
   sim_routes();
   camera_routes();
   stream_routes();

@@ -37,6 +37,7 @@ struct ManagerServer::Impl {
   void routes();
   void component_routes();
   void file_routes();
+  void movement_routes();
   void sim_routes();
   void camera_routes();
   void stream_routes();

@@ -6,6 +6,7 @@
 
 #include "engine/core/engine.hpp"
 #include "platform/sim/simulator.hpp"
+#include "primitives/motion_library.hpp"
 #include "tools/runner/engine_host.hpp"
 #include "tools/runner/game_session.hpp"
 #include "tools/runner/run_log.hpp"
@@ -27,6 +28,7 @@ double SimRunResult::first_goal_time() const {
 SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& opt) {
   SimRunResult r;
   RunLog log;  // before the host: the engine reports to it until its very end
+  std::optional<primitives::MotionLibrary> motions;  // likewise: FixMove reads it until the end
   std::atomic<manager::ManagerSession*> told{nullptr};  // the file watcher's thread tells the Manager too
   EngineHost host(EngineOptions{100.0});
   r.diagnostics = host.load_behaviors(opt.behaviors.empty() ? std::vector<std::string>{default_behaviors_dir()}
@@ -38,6 +40,7 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
     return r;
   }
   log.attach(host);
+  if (!opt.motions.empty()) host.engine().provide(&motions.emplace(opt.motions));
   if (opt.watch)
     host.watch_behaviors([&told](const Diagnostics& d, bool applied_later) {
       print_reload(d, applied_later);

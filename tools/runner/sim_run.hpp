@@ -28,6 +28,7 @@ class GameSession;
 
 struct SimRunOptions {
   std::vector<std::string> behaviors;  // folders or files; default: the repository's behaviors/
+  std::string motions;                 // FixMove's movement files; default: the repository's motions/
   std::string root = "Game";           // the Player under the rules; without a GameController it plays
   platform::sim::RunOptions run;       // log, pictures, pacing (its referee is set from below)
   bool stop_at_first_goal = false;     // also leaves the ball in the net (no kick-off)

@@ -11,6 +11,7 @@ const loaders = {
   behaviours: async (app) => new (await import('./pages/behaviours.js')).BehavioursPage(app),
   editor: async (app) => new (await import('./pages/editor.js')).EditorPage(app),
   field: async (app) => new (await import('./pages/field.js')).FieldPage(app),
+  movement: async (app) => new (await import('./pages/movement.js')).MovementPage(app),
 };
 
 class App {

@@ -18,11 +18,13 @@ export class Robot {
   }
 
   // Starts the process and waits for the URL it prints; `port` 0: any free one.
-  async start({ port = 0, token = TOKEN } = {}) {
+  // `root`: what the robot runs (default the game; "Inertial": it stands still).
+  async start({ port = 0, token = TOKEN, root: runs } = {}) {
     writeFileSync(join(this.dir, 'token'), `${token}\n`);
     const bin = process.env.ACTIVA_BIN || join(root, 'build/activa');
     this.proc = spawn(bin, ['sim', '--seed', String(SEED), '--duration', '900', '--manager', `127.0.0.1:${port}`,
-      '--manager-token-file', join(this.dir, 'token'), '--behaviors', join(this.dir, 'behaviors'), '--out', join(this.dir, 'out')],
+      '--manager-token-file', join(this.dir, 'token'), '--behaviors', join(this.dir, 'behaviors'),
+      '--motions', join(this.dir, 'motions'), '--out', join(this.dir, 'out'), ...(runs ? ['--root', runs] : [])],
     { cwd: root, stdio: ['ignore', 'pipe', 'pipe'] });
     this.exited = new Promise((r) => this.proc.on('exit', r));
     const url = await new Promise((resolveUrl, reject) => {
@@ -85,13 +87,16 @@ export class Robot {
   }
 }
 
-// `robot`: started before the test, stopped after; `errors`: the page's console errors.
+// `robot`: started before the test, stopped after, on copies of behaviors/ and motions/ (tests
+// write files); `robotRoot` (test.use) what it runs; `errors`: the page's console errors.
 export const test = base.extend({
-  robot: async ({}, use) => {
+  robotRoot: [undefined, { option: true }],
+  robot: async ({ robotRoot }, use) => {
     const dir = mkdtempSync(join(tmpdir(), 'activa-web-'));
     cpSync(join(root, 'behaviors'), join(dir, 'behaviors'), { recursive: true });
+    cpSync(join(root, 'motions'), join(dir, 'motions'), { recursive: true });
     const robot = new Robot(dir);
-    await robot.start();
+    await robot.start({ root: robotRoot });
     await use(robot);
     await robot.stop();
     rmSync(dir, { recursive: true, force: true });
