@@ -176,6 +176,7 @@ TEST(ManagerMovements, TryAKickInTheSimulatorAndItsMirror) {
   EXPECT_GT(r["ball"]["distance"].get<double>(), 0.5) << r.dump();
   const double direction = r["ball"]["direction_deg"];
   EXPECT_NEAR(direction, -45, 15);
+  EXPECT_FALSE(r["ball"]["replaced"].get<bool>());
   EXPECT_FALSE(m.engine.manager_holds(*m.engine.find("FixMove"))) << "the hold goes with the trial";
 
   // The mirror, with the ball before the left foot, sends it to the other side.
@@ -184,6 +185,24 @@ TEST(ManagerMovements, TryAKickInTheSimulatorAndItsMirror) {
   r = m.trial({{"text", left}, {"ball", "left"}, {"ball_x", 0.14}, {"ball_y", 0.12}});
   ASSERT_EQ(r["state"], "done") << r.dump();
   EXPECT_NEAR(r["ball"]["direction_deg"].get<double>(), -direction, 3) << r.dump();
+}
+
+// A kick into touch or a goal ends with the referee putting the ball elsewhere: that jump is
+// not the kick's; the report keeps where the ball was last seen rolling, and says so.
+TEST(ManagerMovements, ABallThatTheRefereeMovesIsReportedWhereItWasLastRolling) {
+  StillRobot m;
+  const std::string kick = m.get("/api/v1/movements/kick_front_right")["source"];
+  ASSERT_EQ(m.client().post("/api/v1/movements/try", json{{"text", kick}, {"ball", "right"}}.dump()).status, 202);
+  ASSERT_TRUE(m.cycle_until([&] { return m.get("/api/v1/movements/trial")["state"] == "settling"; }, 1000));
+  m.cycles(20);  // rolling
+  const double rolled = m.get("/api/v1/movements/trial")["ball"]["distance"];
+  EXPECT_GT(rolled, 0.2);
+  m.sim->world().place_ball(Eigen::Vector2d(-2.5, -1.5), Eigen::Vector2d::Zero());  // as a throw-in would
+  json r;
+  ASSERT_TRUE(m.cycle_until([&] { return (r = m.get("/api/v1/movements/trial"))["state"] == "done"; }, 1000));
+  EXPECT_TRUE(r["ball"]["replaced"].get<bool>());
+  EXPECT_NEAR(r["ball"]["distance"].get<double>(), rolled, 0.1) << r.dump();
+  EXPECT_NEAR(r["ball"]["direction_deg"].get<double>(), 0, 10) << "the front kick's, not the throw-in's";
 }
 
 TEST(ManagerMovements, TryOneStepOrUpToAStep) {

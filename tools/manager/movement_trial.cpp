@@ -1,6 +1,7 @@
 #include "tools/manager/movement_trial.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "engine/core/engine.hpp"
 #include "platform/sim/simulator.hpp"
@@ -67,7 +68,7 @@ void MovementTrial::start(std::uint64_t id, const TrialRequest& request) {
     const Eigen::Vector2d at(request.ball_at.x(), side * std::abs(request.ball_at.y()));
     sim_->world().place_ball(in_field(start_pose_, at), Eigen::Vector2d::Zero());
   }
-  if (sim_) ball_start_ = sim_->world().ball().pos;
+  if (sim_) ball_start_ = ball_last_ = sim_->world().ball().pos;
   duration_ = request.sequence->duration();
   library_.offer_trial(request.sequence);
   engine_.manager_hold(*fix);  // FixMove starts at once and takes the offer in its first step
@@ -85,6 +86,7 @@ void MovementTrial::boundary() {
   if (now_.state != "playing" && now_.state != "settling") return;
   const double t = robot_->time();
   now_.fell = now_.fell || fallen();
+  if (sim_) follow_ball();
   if (now_.state == "playing") {
     Component* fix = engine_.find("FixMove");
     const std::string phase = fix ? output_choice(*fix, "phase") : "failed";
@@ -99,15 +101,25 @@ void MovementTrial::boundary() {
     }
   }
   if (now_.state == "settling") {
-    const auto& ball = sim_->world().ball();
-    now_.ball_from = in_frame(start_pose_, ball_start_);
-    now_.ball_to = in_frame(start_pose_, ball.pos);
-    const Eigen::Vector2d d = now_.ball_to - now_.ball_from;
-    now_.distance = d.norm();
-    now_.direction_deg = now_.distance > 1e-9 ? std::atan2(d.y(), d.x()) * 180.0 / 3.14159265358979323846 : 0.0;
-    if (ball.vel.norm() < 1e-3 || t - now_.ended > kSettle) return finish("done");
+    const bool stopped = now_.ball_replaced || sim_->world().ball().vel.norm() < 1e-3;
+    if (stopped || t - now_.ended > kSettle) return finish("done");
   }
   push();
+}
+
+void MovementTrial::follow_ball() {
+  const Eigen::Vector2d& pos = sim_->world().ball().pos;
+  if (!now_.ball_replaced) {
+    if ((pos - ball_last_).norm() > kBallJump)
+      now_.ball_replaced = true;  // the last position rolling stays the result
+    else
+      ball_last_ = pos;
+  }
+  now_.ball_from = in_frame(start_pose_, ball_start_);
+  now_.ball_to = in_frame(start_pose_, ball_last_);
+  const Eigen::Vector2d d = now_.ball_to - now_.ball_from;
+  now_.distance = d.norm();
+  now_.direction_deg = now_.distance > 1e-9 ? std::atan2(d.y(), d.x()) * 180.0 / std::numbers::pi : 0.0;
 }
 
 void MovementTrial::finish(const std::string& state, const std::string& error) {

@@ -50,6 +50,9 @@ struct TrialReport {
   bool sim = false;               // the ball is known (simulator only)
   Eigen::Vector2d ball_from = Eigen::Vector2d::Zero(), ball_to = Eigen::Vector2d::Zero();  // start frame, m
   double distance = 0, direction_deg = 0;
+  // The ball left the field or went into a goal, and the referee put it elsewhere: ball_to is
+  // where it was last seen rolling, a lower bound of the distance.
+  bool ball_replaced = false;
 };
 
 class MovementTrial {
@@ -57,6 +60,9 @@ class MovementTrial {
   static constexpr double kSettle = 4.0;      // s after the play: the ball has stopped by then
   static constexpr double kOverrun = 10.0;    // s past the sequence's duration: FixMove never ended
   static constexpr double kFallenPitch = 1.0;  // rad of torso pitch: fallen, on any backend
+  // m between two cycles: no kick moves the ball this fast (kick.max_ball_speed is 4 m/s), so it
+  // was put there (a throw-in, a kick-off after a goal).
+  static constexpr double kBallJump = 0.25;
 
   MovementTrial(Engine& engine, primitives::MotionLibrary& library, platform::Robot* robot,
                 platform::sim::Simulator* sim);
@@ -83,6 +89,8 @@ class MovementTrial {
   TrialReport now_;         // the loop's copy
   Eigen::Vector3d start_pose_ = Eigen::Vector3d::Zero();
   Eigen::Vector2d ball_start_ = Eigen::Vector2d::Zero();  // field frame
+  Eigen::Vector2d ball_last_ = Eigen::Vector2d::Zero();   // field frame, as last seen rolling
+  void follow_ball();
   double duration_ = 0;
   Published<TrialReport> published_;
   bool unpublished_ = false;

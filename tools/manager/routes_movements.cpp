@@ -27,7 +27,8 @@ json sequence_json(const platform::JointSequence& s) {
   json angles = json::array();
   for (const auto& a : s.angles) {
     json row = json::array();
-    for (double v : a) row.push_back(v / kDeg);
+    // Degrees as the file has them: radians back to degrees gives 59.99999999999999 for 60.
+    for (double v : a) row.push_back(std::round(v / kDeg * 1e6) / 1e6);
     angles.push_back(row);
   }
   return {{"name", s.name}, {"joints", s.joints}, {"angles", angles}, {"times", s.times}, {"steps", platform::step_times(s)}};
@@ -96,7 +97,7 @@ void ManagerServer::Impl::movement_routes() {
     if (!t.error.empty()) j["error"] = t.error;
     if (t.sim)
       j["ball"] = {{"from", {t.ball_from.x(), t.ball_from.y()}}, {"to", {t.ball_to.x(), t.ball_to.y()}},
-                   {"distance", t.distance}, {"direction_deg", t.direction_deg}};
+                   {"distance", t.distance}, {"direction_deg", t.direction_deg}, {"replaced", t.ball_replaced}};
     reply(res, 200, j);
   });
   http.Get(R"(/api/v1/movements/([^/]+))", [store, name](const Request& req, Response& res) {

@@ -53,7 +53,9 @@ export function drawFigures(el, body, pose) {
     const g = svg('g', { 'data-view': v.name });
     g.append(svg('text', { x: v.cx, y: 16, 'text-anchor': 'middle', class: 'fig-label' }, v.name));
     g.append(line(v.name === 'side' ? [[-0.22, 0, sole], [0.22, 0, sole]] : [[0, -0.22, sole], [0, 0.22, sole]], 'fig-floor'));
-    g.append(line([legs.L.hip, [0, 0, 0], neck, [0, 0, 0], legs.R.hip], 'fig-torso'));
+    const pelvis = [0, 0, -body.hip_offset_z];
+    g.append(line([legs.L.hip, pelvis, legs.R.hip], 'fig-torso'));
+    g.append(line([pelvis, neck], 'fig-torso'));
     g.append(line([arms.L.shoulder, [0, 0, ARM.shoulder_z], arms.R.shoulder], 'fig-torso'));
     g.append(line([neck, nose], 'fig-head'));
     for (const k of ['R', 'L']) {  // the left side last: in front in the side view

@@ -50,10 +50,10 @@ export class MovementPage {
       this.ball, this.result));
 
     this.refusalEl = h('div.refusal', { dataset: { role: 'refusal' }, hidden: true });
+    this.overwrite = h('button.primary', { dataset: { role: 'overwrite' }, onclick: () => this.save(this.pendingDigest) }, 'Overwrite');
+    this.diffTitle = h('span');
     this.diffBox = h('div.diff-box', { hidden: true },
-      h('div', h('strong', 'The file on the robot differs: '), 'lines starting - are on the robot, + would replace them. ',
-        h('button.primary', { dataset: { role: 'overwrite' }, onclick: () => this.save(this.pendingDigest) }, 'Overwrite'),
-        h('button', { onclick: () => { this.diffBox.hidden = true; } }, 'Cancel')),
+      h('div', this.diffTitle, ' ', this.overwrite, h('button', { onclick: () => { this.diffBox.hidden = true; } }, 'Close')),
       this.diff = h('pre.diff', { dataset: { role: 'diff' } }));
     this.el.append(this.refusalEl, this.diffBox);
 
@@ -350,8 +350,7 @@ export class MovementPage {
     } catch (e) {
       if (e.status === 409 && e.body) {
         this.pendingDigest = e.body.digest;
-        setText(this.diff, e.body.diff);
-        this.diffBox.hidden = false;
+        this.showDiff(e.body.diff, true);
         this.say(`${this.model.name}.mov is on the robot: see what would change`, 'warn');
         return;
       }
@@ -359,13 +358,20 @@ export class MovementPage {
       return;
     }
     if (r.status === 'rejected') return this.say(r.text.trim(), 'bad');
-    this.diffBox.hidden = !r.diff;
     this.pendingDigest = null;
-    setText(this.diff, r.diff);
+    this.showDiff(r.diff, false);
     this.say(r.status === 'unchanged' ? `${this.model.name}.mov is already so` : `saved ${this.model.name}.mov; FixMove plays it from its next activation`, 'ok');
     const list = await this.app.command(() => this.app.api.get('/movements'));
     if (list) this.fillFiles(list.movements.map((m) => m.name), this.model.name);
-    this.diffBox.querySelector('[data-role=overwrite]').hidden = true;
+  }
+
+  // `pending`: nothing written yet, the diff is what Overwrite would do; else what the save did.
+  showDiff(diff, pending) {
+    setText(this.diffTitle, pending ? `${this.model.name}.mov on the robot differs: lines with - are on the robot, + would replace them.`
+      : `Saved: what changed in ${this.model.name}.mov on the robot.`);
+    this.overwrite.hidden = !pending;
+    setText(this.diff, diff);
+    this.diffBox.hidden = !diff;
   }
 
   async tryIt(mode) {
@@ -397,7 +403,8 @@ export class MovementPage {
     if (t.ball) {
       const side = Math.abs(t.ball.direction_deg) < 5 ? 'straight ahead' : t.ball.direction_deg > 0 ? 'to the left' : 'to the right';
       parts.push(t.ball.distance < 0.05 ? 'the ball did not move'
-        : `the ball went ${fmt(t.ball.distance, 2)} m at ${fmt(t.ball.direction_deg, 0)}° (${side})`);
+        : `the ball went ${t.ball.replaced ? 'at least ' : ''}${fmt(t.ball.distance, 2)} m at ${fmt(t.ball.direction_deg, 0)}° (${side})` +
+          (t.ball.replaced ? ', then out of the field or into a goal (the referee moved it)' : ''));
     }
     this.setResult(parts.join('; '), t.fell ? 'bad' : 'ok');
     this.result.dataset.distance = t.ball ? t.ball.distance : '';
