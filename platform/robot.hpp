@@ -112,8 +112,22 @@ class Robot {
   virtual JointRange joint_range(const std::string& joint) const = 0;  // throws std::out_of_range if unknown
   virtual bool has_joint(const std::string& joint) const = 0;
 
+  // Stiffness per joint in [0, 1] (paper 6.3: a joint turned off is moved by hand to where it
+  // should be, and its position read back with joint_angle()). 1: the motor follows its targets
+  // at full speed; 0: it holds nothing and the joint stays where it is put. A backend that cannot
+  // change it (a log replay) keeps every joint at 1 and answers false; an unknown joint, false.
+  virtual bool set_stiffness(const std::string& joint, double stiffness) {
+    (void)joint;
+    (void)stiffness;
+    return false;
+  }
+  virtual double stiffness(const std::string& joint) const {
+    (void)joint;
+    return 1.0;
+  }
+
   // Sensors.
-  virtual double joint_angle(const std::string& joint) const = 0;
+  virtual double joint_angle(const std::string& joint) const = 0;  // radians: where the joint is
   virtual Eigen::Vector2d torso_angles() const = 0;  // roll, pitch (radians); |pitch| ~ pi/2 when fallen
   virtual Sonar sonar() const = 0;
   virtual Bumpers bumpers() const = 0;

@@ -208,7 +208,31 @@ void SimRobot::step(double h) {
 void SimRobot::move_joint(std::size_t j, double target, double h) {
   if (j >= angles_.size()) return;
   const JointRange& r = cfg_.joints.at(names_[j]);
-  angles_[j] = std::clamp(approach(angles_[j], target, r.max_speed * h), r.min, r.max);
+  // A softer motor follows slower; one turned off not at all (no gravity in this model).
+  const double k = j < stiffness_.size() ? stiffness_[j] : 1.0;
+  angles_[j] = std::clamp(approach(angles_[j], target, k * r.max_speed * h), r.min, r.max);
+}
+
+bool SimRobot::set_stiffness(const std::string& joint, double stiffness) {
+  const auto it = index_.find(joint);
+  if (it == index_.end() || !std::isfinite(stiffness)) return false;
+  if (stiffness_.size() != angles_.size()) stiffness_.assign(angles_.size(), 1.0);
+  stiffness_[it->second] = std::clamp(stiffness, 0.0, 1.0);
+  return true;
+}
+
+double SimRobot::stiffness(const std::string& joint) const {
+  const auto it = index_.find(joint);
+  if (it == index_.end() || it->second >= stiffness_.size()) return 1.0;
+  return stiffness_[it->second];
+}
+
+bool SimRobot::move_by_hand(const std::string& joint, double angle) {
+  const auto it = index_.find(joint);
+  if (it == index_.end() || !std::isfinite(angle) || stiffness(joint) > 0.0) return false;
+  const JointRange& r = cfg_.joints.at(joint);
+  angles_[it->second] = std::clamp(angle, r.min, r.max);
+  return true;
 }
 
 void SimRobot::step_fall(double t_end) {

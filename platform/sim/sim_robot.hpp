@@ -45,6 +45,8 @@ class SimRobot : public Robot {
   JointRange joint_range(const std::string& joint) const override { return cfg_.joints.at(joint); }
   bool has_joint(const std::string& joint) const override { return index_.count(joint) > 0; }
   double joint_angle(const std::string& joint) const override { return angles_.at(index_.at(joint)); }
+  bool set_stiffness(const std::string& joint, double stiffness) override;
+  double stiffness(const std::string& joint) const override;
   Eigen::Vector2d torso_angles() const override { return Eigen::Vector2d(torso_.roll, torso_.pitch); }
   Sonar sonar() const override;
   Bumpers bumpers() const override;
@@ -63,6 +65,9 @@ class SimRobot : public Robot {
   const Body& body() const { return world_.bodies()[body_]; }
   void set_pose(const Eigen::Vector3d& pose);
   void set_head_angles(double yaw, double pitch);  // immediately, clamped
+  // A hand moving a joint whose stiffness is 0 (the simulator's stand-in for a person posing the
+  // robot): it goes there at once, clamped to its range. A stiff joint resists: false.
+  bool move_by_hand(const std::string& joint, double angle);
   Stance stance() const { return stance_; }
   const RobotConfig& config() const { return cfg_; }
   Renderer& renderer() { return renderer_; }
@@ -90,6 +95,7 @@ class SimRobot : public Robot {
   std::vector<std::string> names_;
   std::map<std::string, std::size_t> index_;
   std::vector<double> angles_;
+  std::vector<double> stiffness_;  // per joint, [0, 1]: scales how fast the motor follows
   double head_target_yaw_ = 0.0, head_target_pitch_ = 0.0;
 
   // Walk

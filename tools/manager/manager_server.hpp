@@ -22,6 +22,7 @@ namespace activa::manager {
 class BehaviorStore;
 class Debugger;
 class FrameTap;
+class JointPanel;
 class MovementStore;
 class MovementTrial;
 class SimPanel;
@@ -35,6 +36,7 @@ struct ServerParts {
   Debugger* debugger = nullptr;  // breakpoints, pause and step (docs/manager-api.md)
   MovementStore* movements = nullptr;  // the fixed-movement tool's files
   MovementTrial* trial = nullptr;      // trying a movement through FixMove
+  JointPanel* joints = nullptr;        // joint angles and stiffness
   std::function<std::uint64_t()> behaviors_generation;  // any thread: reloads applied so far
   std::string backend = "sim";
 };

@@ -13,6 +13,7 @@
 #include "tools/manager/behavior_store.hpp"
 #include "tools/manager/debugger.hpp"
 #include "tools/manager/frame_tap.hpp"
+#include "tools/manager/joint_panel.hpp"
 #include "tools/manager/json_view.hpp"
 #include "tools/manager/movement_store.hpp"
 #include "tools/manager/movement_trial.hpp"
@@ -48,6 +49,7 @@ ManagerSession::~ManagerSession() {
   if (observing_) host_.engine.provide<perception::PerceptionObserver>(nullptr);
   if (events_ == &own_events_) host_.engine.provide<BehaviorEvents>(nullptr);
   if (own_motions_) host_.engine.provide<primitives::MotionLibrary>(nullptr);
+  if (joints_) joints_->restore();  // no joint left limp
   if (events_ && events_ != &own_events_) *events_ = previous_;
   // The Manager leaves nothing behind: its holds (whose on_stop hooks still have their robot
   // now), its overrides and its rates.
@@ -99,8 +101,13 @@ void ManagerSession::serve_movements() {
     if (!cfg.ok()) return;  // no limits to check against: no movement routes
     robot = *cfg.value;
   }
+  std::vector<std::string> joints;
+  for (const auto& [name, range] : robot.joints)
+    if (host_.robot && host_.robot->has_joint(name)) joints.push_back(name);
   movements_ = std::make_unique<MovementStore>(lib->dir(), std::move(robot));
-  if (host_.robot) trial_ = std::make_unique<MovementTrial>(host_.engine, *lib, host_.robot, host_.simulator);
+  if (!host_.robot) return;
+  trial_ = std::make_unique<MovementTrial>(host_.engine, *lib, host_.robot, host_.simulator);
+  joints_ = std::make_unique<JointPanel>(*host_.robot, host_.simulator ? &host_.simulator->robot() : nullptr, std::move(joints));
 }
 
 bool ManagerSession::start(std::string& error, std::string& note) {
@@ -140,6 +147,7 @@ bool ManagerSession::start(std::string& error, std::string& note) {
   parts.debugger = debugger_.get();
   parts.movements = movements_.get();
   parts.trial = trial_.get();
+  parts.joints = joints_.get();
   parts.backend = host_.backend;
   if (BehaviorLibrary* lib = host_.library) parts.behaviors_generation = [lib] { return lib->generation(); };
   ServerOptions so = options_.server;
@@ -169,6 +177,7 @@ void ManagerSession::boundary() {
   }
   if (frames_ && host_.robot) frames_->capture(*host_.robot);
   if (trial_) trial_->boundary();
+  if (joints_) joints_->publish();
   if (sim_) sim_->publish([this](const char* type, const nlohmann::json& fields) { event(type, fields); });
   debugger_->publish();  // before the state: a reader of the new state sees this one too
   channel_.publish(host_.engine);

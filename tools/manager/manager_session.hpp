@@ -40,6 +40,7 @@ namespace activa::manager {
 class BehaviorStore;
 class Debugger;
 class FrameTap;
+class JointPanel;
 class MovementStore;
 class MovementTrial;
 class SimPanel;
@@ -109,6 +110,7 @@ class ManagerSession {
   std::unique_ptr<primitives::MotionLibrary> own_motions_;  // provided if the host has none
   std::unique_ptr<MovementStore> movements_;
   std::unique_ptr<MovementTrial> trial_;
+  std::unique_ptr<JointPanel> joints_;
   bool held_ = false;  // the last may_step() held the loop at a breakpoint
   std::unique_ptr<ManagerServer> server_;
   void listen_to_behaviors();

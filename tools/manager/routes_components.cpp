@@ -27,12 +27,14 @@ void ManagerServer::Impl::routes() {
            {"backend", parts.backend},
            {"docs", "docs/manager-api.md"},
            {"has", {{"behaviors", parts.behaviors != nullptr}, {"cameras", parts.frames != nullptr}, {"sim", parts.sim != nullptr},
-                    {"movements", parts.movements != nullptr}, {"trial", parts.trial != nullptr}}}});
+                    {"movements", parts.movements != nullptr}, {"trial", parts.trial != nullptr},
+                    {"joints", parts.joints != nullptr}}}});
   });
   web_routes();
   component_routes();
   file_routes();
   movement_routes();
+  joint_routes();
   sim_routes();
   camera_routes();
   stream_routes();

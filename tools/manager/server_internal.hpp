@@ -38,6 +38,7 @@ struct ManagerServer::Impl {
   void component_routes();
   void file_routes();
   void movement_routes();
+  void joint_routes();
   void sim_routes();
   void camera_routes();
   void stream_routes();

@@ -107,3 +107,31 @@ test('Movement: build a three-step kick, refuse a value outside a limit, mirror,
   // The browser logs every 4xx; the 409 is the save's "here is the diff first" answer.
   expect(errors.filter((e) => !/status of 409/.test(e))).toEqual([]);
 });
+
+test('Movement: a joint with its stiffness off, moved by its slider in the simulator, is read back into the step', async ({ page, robot, errors }) => {
+  await page.goto(robot.pageUrl('movement'));
+  await expect(page.locator('#badge')).toHaveText('connected');
+  await page.locator('[data-role=new]').click();
+  const row = page.locator('.joint-row[data-joint=RKneePitch]');
+  const knee = async () => (await robot.get('/joints')).joints.find((j) => j.name === 'RKneePitch');
+
+  await page.locator('[data-role=read-pose]').click();
+  await expect(page.locator('[data-role=refusal]')).toContainText('no joint is limp');
+
+  await row.locator('[data-role=limp]').click();
+  await expect(row).toHaveClass(/\blimp\b/);
+  expect((await knee()).stiffness).toBe(0);
+  await row.locator('input[type=range]').fill('70');  // the hand, in the simulator
+  await until(knee, (k) => Math.abs(k.angle - 70) < 0.1, { what: 'the knee moved by hand to 70°' });
+
+  await setJoint(page, 'RKneePitch', 40);  // the step says 40; the robot's knee stays at 70
+  await expect(page.locator('tr[data-step="0"] td.sets')).toHaveText('RKneePitch 40');
+  await page.locator('[data-role=read-pose]').click();
+  await expect(page.locator('tr[data-step="0"] td.sets')).toHaveText('RKneePitch 70');
+  await expect(page.locator('[data-role=movement-status]')).toContainText('read RKneePitch 70');
+
+  await row.locator('[data-role=limp]').click();
+  await expect(row).not.toHaveClass(/\blimp\b/);
+  expect((await knee()).stiffness).toBe(1);
+  expect(errors).toEqual([]);
+});

@@ -2,8 +2,9 @@
 // from the stand pose), edit it as steps -- each a duration and the joints it sets -- with a
 // slider and a number per joint inside the robot's limits, see the pose of the selected step as
 // front and side stick figures and the whole movement animated with its real timing, mirror it
-// for the other leg, save it (the diff against the file on the robot is shown before anything
-// is overwritten) and try it -- whole, one step, or up to a step -- through FixMove on the
+// for the other leg, read a pose back from the robot (a joint's stiffness off, moved by hand --
+// in the simulator by its slider), save it (the diff against the file on the robot is shown
+// before anything is overwritten) and try it -- whole, one step, or up to a step -- through FixMove on the
 // running robot, with the ball before a foot in the simulator.
 import { h, svg, setText, fmt } from '../dom.js';
 import { fromMovement, toText, jointsOf, endTimes, poseAt, poseAtStep, refusal } from '../movement_model.js';
@@ -26,6 +27,8 @@ export class MovementPage {
     this.model = null;  // {name, steps: [{duration, set: {joint: deg}}]}
     this.selected = 0;
     this.pendingDigest = null;  // the file on disk the shown diff is against
+    this.limp = new Set();  // joints whose stiffness is off on the robot
+    this.byHand = false;    // the simulator: a limp joint follows its slider
 
     this.fileSelect = h('select', { dataset: { role: 'movement-file' }, onchange: () => this.open(this.fileSelect.value) });
     this.nameInput = h('input', { dataset: { role: 'movement-name' }, size: 22, spellcheck: false,
@@ -75,7 +78,9 @@ export class MovementPage {
         h('table.steps', { dataset: { role: 'steps' } },
           h('thead', h('tr', h('th', '#'), h('th', 'duration s'), h('th', 'ends s'), h('th', 'sets'))), this.stepsBody),
         h('div.toolbar', stepButtons)),
-      h('div.card', h('h2', this.jointsTitle = h('span', 'Joints')), this.jointsEl),
+      h('div.card', h('h2', this.jointsTitle = h('span', 'Joints'), ' ',
+        h('button.small', { dataset: { role: 'read-pose' }, title: 'the limp joints\' positions into this step', onclick: () => this.readPose() }, 'Read pose')),
+      this.jointsEl),
       h('div.card',
         h('h2', 'Pose'),
         this.figure,
@@ -89,6 +94,7 @@ export class MovementPage {
     this.robot = list.robot;
     this.fillFiles(list.movements.map((m) => m.name));
     this.buildJoints();
+    await this.readJoints();
     if (list.movements.length) await this.open(list.movements[0].name);
     else this.fresh();
   }
@@ -208,12 +214,14 @@ export class MovementPage {
         const l = this.robot.joints[joint];
         const row = {
           check: h('input', { type: 'checkbox', title: 'this step sets the joint', onchange: () => this.toggleJoint(joint, row.check.checked) }),
-          slider: h('input', { type: 'range', min: l.min, max: l.max, step: 0.1, oninput: () => this.setJoint(joint, Number(row.slider.value)) }),
+          slider: h('input', { type: 'range', min: l.min, max: l.max, step: 'any', oninput: () => this.slide(joint, Number(row.slider.value)) }),
           number: h('input.angle', { type: 'number', step: 0.1, dataset: { joint },
             onchange: () => this.typeJoint(joint, row.number.value) }),
         };
+        row.limp = h('button.small.limp', { dataset: { role: 'limp' }, title: 'stiffness off: move the joint by hand (in the simulator: with the slider), then Read pose',
+          onclick: () => this.toggleLimp(joint) }, 'stiff');
         row.el = h('div.joint-row', { dataset: { joint } },
-          row.check, h('span.joint-name', joint), row.slider, row.number, h('span.range', `[${fmt(l.min, 1)}, ${fmt(l.max, 1)}]°`));
+          row.check, h('span.joint-name', joint), row.slider, row.number, h('span.range', `[${fmt(l.min, 1)}, ${fmt(l.max, 1)}]°`), row.limp);
         this.rows[joint] = row;
         nodes.push(row.el);
       }
@@ -237,6 +245,47 @@ export class MovementPage {
     if (why) return this.refuse(`refused: ${why}`);
     this.refuse('');
     this.model.steps[this.selected].set[joint] = Math.round(v * 100) / 100;
+    this.changed();
+  }
+
+  // A limp joint's slider is the hand that moves it on the simulated robot as well.
+  slide(joint, v) {
+    this.setJoint(joint, v);
+    if (!this.limp.has(joint) || !this.byHand) return;
+    clearTimeout(this.handTimer);
+    this.handTimer = setTimeout(() => this.app.command(() => this.app.api.post(`/joints/${joint}/move`, { angle: v })), 30);
+  }
+
+  async toggleLimp(joint) {
+    const stiffness = this.limp.has(joint) ? 1 : 0;
+    if (!await this.app.command(() => this.app.api.put(`/joints/${joint}/stiffness`, { stiffness }))) return;
+    await this.readJoints();
+  }
+
+  // The robot's joints as they are now: which are limp, and where each is.
+  async readJoints() {
+    const r = await this.app.command(() => this.app.api.get('/joints'));
+    if (!r) return null;
+    this.byHand = r.by_hand;
+    this.limp = new Set(r.joints.filter((j) => j.stiffness === 0).map((j) => j.name));
+    for (const [joint, row] of Object.entries(this.rows)) {
+      const limp = this.limp.has(joint);
+      row.el.classList.toggle('limp', limp);
+      setText(row.limp, limp ? 'limp' : 'stiff');
+    }
+    return r;
+  }
+
+  // Paper 6.3: "turn off a single joint and move it manually to the desired position, and then
+  // get that position": every limp joint's angle goes into the selected step.
+  async readPose() {
+    const r = await this.readJoints();
+    if (!r) return;
+    const limp = r.joints.filter((j) => j.stiffness === 0);
+    if (!limp.length) return this.refuse('no joint is limp: turn one\'s stiffness off (its "stiff" button), move it, then read its position');
+    this.refuse('');
+    for (const j of limp) this.model.steps[this.selected].set[j.name] = Math.round(j.angle * 10) / 10;
+    this.say(`read ${limp.map((j) => `${j.name} ${fmt(j.angle, 1)}°`).join(', ')} into step ${this.selected + 1}`, 'ok');
     this.changed();
   }
 
