@@ -205,6 +205,18 @@ TEST(ManagerMovements, ABallThatTheRefereeMovesIsReportedWhereItWasLastRolling) 
   EXPECT_NEAR(r["ball"]["direction_deg"].get<double>(), 0, 10) << "the front kick's, not the throw-in's";
 }
 
+TEST(ManagerMovements, AGetUpIsTriedFromTheFloor) {
+  StillRobot m;
+  m.sim->robot().push(platform::sim::FallSide::Front);
+  ASSERT_TRUE(m.cycle_until([&] { return m.sim->robot().stance() == platform::sim::Stance::Lying; }, 300));
+  const std::string getup = m.get("/api/v1/movements/getup_front")["source"];
+  const json r = m.trial({{"text", getup}});
+  ASSERT_EQ(r["state"], "done") << r.dump();
+  EXPECT_TRUE(r["lying_at_start"].get<bool>());
+  EXPECT_FALSE(r["lying_at_end"].get<bool>()) << "it got up";
+  EXPECT_FALSE(r["fell"].get<bool>());
+}
+
 TEST(ManagerMovements, TryOneStepOrUpToAStep) {
   StillRobot m;
   const std::string kick = m.get("/api/v1/movements/kick_front_right")["source"];

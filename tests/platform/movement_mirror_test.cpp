@@ -3,6 +3,7 @@
 // mirrored kick sends the ball to the mirrored side.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -58,6 +59,26 @@ TEST(MovementMirror, MirroringTwiceGivesTheOriginalForEveryShippedMovement) {
     ++n;
   }
   EXPECT_EQ(n, 8);
+}
+
+// The shipped left kicks were made as mirrors of the right ones: for the diagonal and lateral
+// kicks the convention gives them back joint for joint. (The front kicks' arm swings differ:
+// kick_front_left swings its arms in another order, a choice of whoever wrote it.)
+TEST(MovementMirror, TheShippedDiagonalAndLateralLeftKicksAreTheMirrorsOfTheRightOnes) {
+  const RobotConfig cfg = default_setup().robot;
+  for (const char* kick : {"diagonal", "lateral"}) {
+    const JointSequence m = mirrored(motion(std::string("kick_") + kick + "_right.mov", cfg));
+    const JointSequence left = motion(std::string("kick_") + kick + "_left.mov", cfg);
+    EXPECT_EQ(m.name, left.name);
+    ASSERT_EQ(m.joints.size(), left.joints.size()) << kick;
+    for (std::size_t j = 0; j < m.joints.size(); ++j) {
+      const auto k = static_cast<std::size_t>(std::find(left.joints.begin(), left.joints.end(), m.joints[j]) - left.joints.begin());
+      ASSERT_LT(k, left.joints.size()) << kick << ": " << m.joints[j];
+      ASSERT_EQ(m.angles[j].size(), left.angles[k].size()) << m.joints[j];
+      for (std::size_t i = 0; i < m.angles[j].size(); ++i) EXPECT_NEAR(m.angles[j][i], left.angles[k][i], 1e-12) << m.joints[j];
+      EXPECT_EQ(m.times[j], left.times[k]) << m.joints[j];
+    }
+  }
 }
 
 TEST(MovementMirror, TheMirrorOfAValidMovementIsValid) {

@@ -61,7 +61,7 @@ void MovementTrial::start(std::uint64_t id, const TrialRequest& request) {
   if (!robot_ || !fix) return finish("failed", "this process has no robot with FixMove");
   if (engine_.manager_holds(*fix)) engine_.manager_release(*fix);
   if (fix->active()) return finish("failed", "FixMove is playing for the behaviour; try again when it is idle");
-  if (fallen()) return finish("failed", "the robot is lying: get it up first (a get-up is a movement too)");
+  now_.lying_at_start = now_.lying_at_end = fallen();
   start_pose_ = pose();
   if (sim_ && request.ball != TrialBall::Leave) {
     const double side = request.ball == TrialBall::LeftFoot ? 1.0 : -1.0;
@@ -85,7 +85,8 @@ void MovementTrial::boundary() {
   if (unpublished_) push();
   if (now_.state != "playing" && now_.state != "settling") return;
   const double t = robot_->time();
-  now_.fell = now_.fell || fallen();
+  now_.lying_at_end = fallen();
+  now_.fell = now_.fell || (!now_.lying_at_start && now_.lying_at_end);
   if (sim_) follow_ball();
   if (now_.state == "playing") {
     Component* fix = engine_.find("FixMove");

@@ -4,7 +4,8 @@
 // FixMove is done or failed the hold goes. In the simulator the ball may first be put in front of
 // the chosen foot; the report says whether the robot fell and, once the ball has stopped (or
 // kSettle seconds passed), where it went: distance and direction in the robot's frame at the
-// start (0 deg straight ahead, + to the left).
+// start (0 deg straight ahead, + to the left). A get-up is tried from the floor: the report says
+// whether the robot lay at the start and at the end.
 //
 // Threads: start() and boundary() run on the control loop (start() is posted as a command);
 // report() on any thread, from a published copy.
@@ -46,7 +47,9 @@ struct TrialReport {
   std::string what;
   std::string error;             // failed: why
   double started = 0, ended = 0;  // robot time, s
-  bool fell = false;
+  bool fell = false;              // it was upright at the start and fell
+  bool lying_at_start = false;    // a get-up: tried from the floor
+  bool lying_at_end = false;
   bool sim = false;               // the ball is known (simulator only)
   Eigen::Vector2d ball_from = Eigen::Vector2d::Zero(), ball_to = Eigen::Vector2d::Zero();  // start frame, m
   double distance = 0, direction_deg = 0;

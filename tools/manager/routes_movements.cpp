@@ -93,7 +93,8 @@ void ManagerServer::Impl::movement_routes() {
   http.Get("/api/v1/movements/trial", [this](const Request&, Response& res) {
     if (!parts.trial) return fail(res, 404, "this process cannot try movements (no robot)");
     const TrialReport t = parts.trial->report();
-    json j = {{"id", t.id}, {"state", t.state}, {"what", t.what}, {"started", t.started}, {"ended", t.ended}, {"fell", t.fell}};
+    json j = {{"id", t.id}, {"state", t.state}, {"what", t.what}, {"started", t.started}, {"ended", t.ended}, {"fell", t.fell},
+              {"lying_at_start", t.lying_at_start}, {"lying_at_end", t.lying_at_end}};
     if (!t.error.empty()) j["error"] = t.error;
     if (t.sim)
       j["ball"] = {{"from", {t.ball_from.x(), t.ball_from.y()}}, {"to", {t.ball_to.x(), t.ball_to.y()}},

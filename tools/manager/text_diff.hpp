@@ -1,7 +1,7 @@
 // A line diff of two small texts, for showing what a save would change before it overwrites a
 // file: each line of the result starts with ' ' (kept), '-' (only in `before`) or '+' (only in
 // `after`). Longest common subsequence of lines; texts too large for that (more than
-// kMaxCells line pairs) come back as all of `before` removed and all of `after` added.
+// kMaxDiffCells line pairs) come back as all of `before` removed and all of `after` added.
 #pragma once
 
 #include <cstddef>
@@ -9,7 +9,8 @@
 
 namespace activa::manager {
 
-inline constexpr std::size_t kMaxDiffCells = 4'000'000;
+// 4 MB of table at most per request, whatever a client sends; a movement file has ~20 lines.
+inline constexpr std::size_t kMaxDiffCells = 1'000'000;
 
 std::string line_diff(const std::string& before, const std::string& after);
 

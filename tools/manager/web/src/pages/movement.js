@@ -448,14 +448,16 @@ export class MovementPage {
 
   report(t) {
     if (t.state === 'failed') return this.setResult(`${t.what}: ${t.error}`, 'bad');
-    const parts = [`${t.what}: ${t.fell ? 'the robot FELL' : 'the robot stayed up'}`];
+    const stance = t.lying_at_start ? (t.lying_at_end ? 'the robot is still lying' : 'the robot got up')
+      : t.fell ? 'the robot FELL' : 'the robot stayed up';
+    const parts = [`${t.what}: ${stance}`];
     if (t.ball) {
       const side = Math.abs(t.ball.direction_deg) < 5 ? 'straight ahead' : t.ball.direction_deg > 0 ? 'to the left' : 'to the right';
       parts.push(t.ball.distance < 0.05 ? 'the ball did not move'
         : `the ball went ${t.ball.replaced ? 'at least ' : ''}${fmt(t.ball.distance, 2)} m at ${fmt(t.ball.direction_deg, 0)}° (${side})` +
           (t.ball.replaced ? ', then out of the field or into a goal (the referee moved it)' : ''));
     }
-    this.setResult(parts.join('; '), t.fell ? 'bad' : 'ok');
+    this.setResult(parts.join('; '), t.fell || t.lying_at_end ? 'bad' : 'ok');
     this.result.dataset.distance = t.ball ? t.ball.distance : '';
     this.result.dataset.direction = t.ball ? t.ball.direction_deg : '';
     this.result.dataset.fell = String(t.fell);
