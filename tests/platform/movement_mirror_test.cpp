@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "platform/movement_mirror.hpp"
+#include "platform/movement_read.hpp"
 #include "sim_fixture.hpp"
 
 namespace activa::platform {
@@ -84,8 +85,8 @@ TEST(MovementMirror, TheShippedDiagonalAndLateralLeftKicksAreTheMirrorsOfTheRigh
 TEST(MovementMirror, TheMirrorOfAValidMovementIsValid) {
   const RobotConfig cfg = default_setup().robot;
   const JointSequence m = mirrored(motion("kick_lateral_right.mov", cfg));
-  const MovementParse p = parse_movement(format_movement(m), "m.mov", cfg.joints);
-  EXPECT_TRUE(p.ok()) << (p.errors.empty() ? "" : p.errors.front());
+  const MovementRead r = read_movement(format_movement(m), "m.mov", cfg.joints);
+  EXPECT_TRUE(r.ok()) << to_text(r.diagnostics);
   EXPECT_EQ(format_movement(m).find("-0.0"), std::string::npos) << "no negative zeros in the file";
 }
 
