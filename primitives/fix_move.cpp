@@ -9,7 +9,8 @@
 // aborted it (a fall), or no good version of the file exists, `phase` becomes failed instead.
 // The file is (re)read at each activation: an edit that does not parse is refused, reported
 // through the engine's error path (file:line:col), and the last good version plays. A movement
-// that is playing is the robot's copy, so no reload can cut it.
+// that is playing is the robot's copy, so no reload can cut it. A trial offered through the
+// MotionLibrary (the Manager's "try") plays instead of the file at the next activation.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -98,8 +99,15 @@ struct FixMove : Component {
     const std::string& name = choices[static_cast<std::size_t>(movement.get())];
     MotionLibrary* lib = ctx.find<MotionLibrary>();
     MotionLibrary& library = lib ? *lib : own_;
-    const auto m = library.load(name, robot);
-    sequence_ = m.ok() ? *m.value : library.last_good(name);  // a refused edit: the last good version plays
+    // A trial the Manager offered plays instead of the file, once.
+    Diagnostics refused;
+    if (auto trial = library.take_trial()) {
+      sequence_ = std::move(trial);
+    } else {
+      auto m = library.load(name, robot);
+      sequence_ = m.ok() ? *m.value : library.last_good(name);  // a refused edit: the last good version plays
+      if (!m.ok()) refused = std::move(m.diagnostics);
+    }
     if (!sequence_) {
       phase.set(Phase::Failed);
     } else {
@@ -119,8 +127,8 @@ struct FixMove : Component {
       }
     }
     // Reported once everything is set up: the engine counts and shows it, FixMove carries on.
-    if (!m.ok()) {
-      std::string text = to_text(m.diagnostics);
+    if (!refused.empty()) {
+      std::string text = to_text(refused);
       text.pop_back();  // the engine's error line ends itself
       throw std::runtime_error(text);
     }

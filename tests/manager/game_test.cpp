@@ -19,6 +19,7 @@ std::string output(const ManagedSim& m, const std::string& component, const std:
 ManagedSimOptions with_game() {
   ManagedSimOptions o;
   o.game = true;
+  o.root = "Game";
   return o;
 }
 

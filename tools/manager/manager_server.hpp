@@ -23,6 +23,9 @@ class BehaviorStore;
 class Debugger;
 class FrameTap;
 class GamePanel;
+class JointPanel;
+class MovementStore;
+class MovementTrial;
 class SimPanel;
 
 // What the server serves; everything but the channel is optional (its endpoints answer 404).
@@ -33,6 +36,9 @@ struct ServerParts {
   SimPanel* sim = nullptr;  // sim backend only
   GamePanel* game = nullptr;  // only where the engine has a GameController link
   Debugger* debugger = nullptr;  // breakpoints, pause and step (docs/manager-api.md)
+  MovementStore* movements = nullptr;  // the fixed-movement tool's files
+  MovementTrial* trial = nullptr;      // trying a movement through FixMove
+  JointPanel* joints = nullptr;        // joint angles and stiffness
   std::function<std::uint64_t()> behaviors_generation;  // any thread: reloads applied so far
   std::string backend = "sim";
 };

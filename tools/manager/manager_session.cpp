@@ -9,11 +9,15 @@
 #include "engine/core/engine.hpp"
 #include "engine/language/behavior_library.hpp"
 #include "platform/sim/simulator.hpp"
+#include "primitives/motion_library.hpp"
 #include "tools/manager/behavior_store.hpp"
 #include "tools/manager/debugger.hpp"
 #include "tools/manager/frame_tap.hpp"
 #include "tools/manager/game_panel.hpp"
+#include "tools/manager/joint_panel.hpp"
 #include "tools/manager/json_view.hpp"
+#include "tools/manager/movement_store.hpp"
+#include "tools/manager/movement_trial.hpp"
 #include "tools/manager/sim_panel.hpp"
 
 namespace activa::manager {
@@ -43,6 +47,8 @@ ManagerSession::~ManagerSession() {
   if (server_) server_->stop();  // no thread reads the parts below once they go
   if (observing_) host_.engine.provide<perception::PerceptionObserver>(nullptr);
   if (events_ == &own_events_) host_.engine.provide<BehaviorEvents>(nullptr);
+  if (own_motions_) host_.engine.provide<primitives::MotionLibrary>(nullptr);
+  if (joints_) joints_->restore();  // no joint left limp
   if (events_ && events_ != &own_events_) *events_ = previous_;
   // The Manager leaves nothing behind: its holds (whose on_stop hooks still have their robot
   // now), its overrides and its rates.
@@ -74,6 +80,33 @@ void ManagerSession::listen_to_behaviors() {
       std::fprintf(stderr, "%s\n", d.str().c_str());  // as the machines do when nobody listens
     diagnostic(d);
   };
+}
+
+// The movement files FixMove plays: the host's MotionLibrary if it has one, so that a save is
+// what the next activation reads and a trial goes to the FixMove that plays. Joint limits are
+// the simulated robot's, else the shipped Nao config's.
+void ManagerSession::serve_movements() {
+  auto* lib = host_.engine.services().find<primitives::MotionLibrary>();
+  if (!lib) {
+    own_motions_ = std::make_unique<primitives::MotionLibrary>();
+    lib = own_motions_.get();
+    host_.engine.provide(lib);
+  }
+  platform::RobotConfig robot;
+  if (host_.simulator) {
+    robot = host_.simulator->setup().robot;
+  } else {
+    auto cfg = platform::load_robot_config(platform::default_robot_config_path());
+    if (!cfg.ok()) return;  // no limits to check against: no movement routes
+    robot = *cfg.value;
+  }
+  std::vector<std::string> joints;
+  for (const auto& [name, range] : robot.joints)
+    if (host_.robot && host_.robot->has_joint(name)) joints.push_back(name);
+  movements_ = std::make_unique<MovementStore>(lib->dir(), std::move(robot));
+  if (!host_.robot) return;
+  trial_ = std::make_unique<MovementTrial>(host_.engine, *lib, host_.robot, host_.simulator);
+  joints_ = std::make_unique<JointPanel>(*host_.robot, host_.simulator ? &host_.simulator->robot() : nullptr, std::move(joints));
 }
 
 bool ManagerSession::start(std::string& error, std::string& note) {
@@ -108,6 +141,7 @@ bool ManagerSession::start(std::string& error, std::string& note) {
   if (auto* link = host_.engine.services().find<gamecontroller::RobotLink>())
     game_ = std::make_unique<GamePanel>(*link, host_.engine.services().find<platform::sim::SimGame>(), host_.engine.clock());
   listen_to_behaviors();
+  serve_movements();
   debugger_ = std::make_unique<Debugger>(static_cast<std::int64_t>(options_.heartbeat_s * 1e9));
   debugger_->publish();
   channel_.publish(host_.engine);  // readers never see "nothing yet" once the server answers
@@ -119,6 +153,9 @@ bool ManagerSession::start(std::string& error, std::string& note) {
   parts.sim = sim_.get();
   parts.game = game_.get();
   parts.debugger = debugger_.get();
+  parts.movements = movements_.get();
+  parts.trial = trial_.get();
+  parts.joints = joints_.get();
   parts.backend = host_.backend;
   if (BehaviorLibrary* lib = host_.library) parts.behaviors_generation = [lib] { return lib->generation(); };
   ServerOptions so = options_.server;
@@ -147,6 +184,8 @@ void ManagerSession::boundary() {
     event("reload", {{"generation", generation_}});
   }
   if (frames_ && host_.robot) frames_->capture(*host_.robot);
+  if (trial_) trial_->boundary();
+  if (joints_) joints_->publish();
   const auto say = [this](const char* type, const nlohmann::json& fields) { event(type, fields); };
   if (sim_) sim_->publish(say);
   if (game_) game_->publish(say);

@@ -37,6 +37,8 @@ struct ManagerServer::Impl {
   void routes();
   void component_routes();
   void file_routes();
+  void movement_routes();
+  void joint_routes();
   void sim_routes();
   void game_routes();
   void camera_routes();

@@ -12,6 +12,7 @@ const loaders = {
   editor: async (app) => new (await import('./pages/editor.js')).EditorPage(app),
   field: async (app) => new (await import('./pages/field.js')).FieldPage(app),
   game: async (app) => new (await import('./pages/game.js')).GamePage(app),
+  movement: async (app) => new (await import('./pages/movement.js')).MovementPage(app),
 };
 
 class App {

@@ -17,14 +17,17 @@ export class Robot {
     this.lines = [];
   }
 
-  // Starts the process and waits for the URL it prints; `port` 0: any free one; `args` go to
-  // `activa sim` after the usual ones (e.g. --game).
-  async start({ port = 0, token = TOKEN, args = this.args || [] } = {}) {
+  // Starts the process and waits for the URL it prints; `port` 0: any free one.
+  // `root`: what the robot runs (default the game; "Inertial": it stands still); `args` go to
+  // `activa sim` after the usual ones (e.g. --game). A restart keeps both.
+  async start({ port = 0, token = TOKEN, root: runs = this.runs, args = this.args || [] } = {}) {
+    this.runs = runs;
     this.args = args;
     writeFileSync(join(this.dir, 'token'), `${token}\n`);
     const bin = process.env.ACTIVA_BIN || join(root, 'build/activa');
     this.proc = spawn(bin, ['sim', '--seed', String(SEED), '--duration', '900', '--manager', `127.0.0.1:${port}`,
-      '--manager-token-file', join(this.dir, 'token'), '--behaviors', join(this.dir, 'behaviors'), '--out', join(this.dir, 'out'), ...args],
+      '--manager-token-file', join(this.dir, 'token'), '--behaviors', join(this.dir, 'behaviors'),
+      '--motions', join(this.dir, 'motions'), '--out', join(this.dir, 'out'), ...(runs ? ['--root', runs] : []), ...args],
     { cwd: root, stdio: ['ignore', 'pipe', 'pipe'] });
     this.exited = new Promise((r) => this.proc.on('exit', r));
     const url = await new Promise((resolveUrl, reject) => {
@@ -87,15 +90,18 @@ export class Robot {
   }
 }
 
-// `robot`: started before the test (with `robotArgs`, set by test.use), stopped after;
-// `errors`: the page's console errors.
+// `robot`: started before the test, stopped after, on copies of behaviors/ and motions/ (tests
+// write files); `robotRoot` and `robotArgs` (test.use) what it runs and how; `errors`: the
+// page's console errors.
 export const test = base.extend({
+  robotRoot: [undefined, { option: true }],
   robotArgs: [[], { option: true }],
-  robot: async ({ robotArgs }, use) => {
+  robot: async ({ robotRoot, robotArgs }, use) => {
     const dir = mkdtempSync(join(tmpdir(), 'activa-web-'));
     cpSync(join(root, 'behaviors'), join(dir, 'behaviors'), { recursive: true });
+    cpSync(join(root, 'motions'), join(dir, 'motions'), { recursive: true });
     const robot = new Robot(dir);
-    await robot.start({ args: robotArgs });
+    await robot.start({ root: robotRoot, args: robotArgs });
     await use(robot);
     await robot.stop();
     rmSync(dir, { recursive: true, force: true });
