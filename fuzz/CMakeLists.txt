@@ -3,10 +3,13 @@
 #     tools/fuzz.sh builds them (target activa_fuzzers) and runs each with its seed folders.
 #   otherwise: fuzz_<target>_replay runs the same entry point over fuzz/regressions/<target>/
 #     (the crash inputs fuzzing found) and the seed folders, as a ctest test.
-set(fuzz_targets behavior_check behavior_run gamecontroller)
+set(fuzz_targets behavior_check behavior_run movement calibration scenario gamecontroller)
 set(behavior_seeds behaviors tests/data examples)
 set(fuzz_seeds_behavior_check ${behavior_seeds})
 set(fuzz_seeds_behavior_run ${behavior_seeds})
+set(fuzz_seeds_movement motions)
+set(fuzz_seeds_calibration primitives/vision/calibration fuzz/seeds/calibration)
+set(fuzz_seeds_scenario platform/scenarios tests/data/scenarios examples)
 set(fuzz_seeds_gamecontroller fuzz/seeds/gamecontroller)
 
 set(fuzz_libs activa_language activa_platform activa_vision
