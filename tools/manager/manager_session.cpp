@@ -8,6 +8,7 @@
 
 #include "engine/core/engine.hpp"
 #include "engine/language/behavior_library.hpp"
+#include "platform/paths.hpp"
 #include "platform/sim/simulator.hpp"
 #include "primitives/motion_library.hpp"
 #include "tools/manager/behavior_store.hpp"
