@@ -2,8 +2,8 @@
 // stiffness turned off or on, and -- in the simulator -- a limp joint moved by hand, so that its
 // position can be read back into a step (docs/manager-api.md, "Joints").
 #include <cmath>
-#include <numbers>
 
+#include "platform/angles.hpp"
 #include "tools/manager/joint_panel.hpp"
 #include "tools/manager/server_internal.hpp"
 
@@ -14,7 +14,6 @@ using httplib::Request;
 using httplib::Response;
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr int kReadWaitMs = 1000;  // the loop publishes at its next boundary: well within this
 }  // namespace
 
@@ -44,7 +43,7 @@ void ManagerServer::Impl::joint_routes() {
     const bool fresh = p->read(r, kReadWaitMs);
     json list = json::array();
     for (const auto& x : r)
-      list.push_back({{"name", x.joint}, {"angle", std::round(x.angle / kDeg * 1e3) / 1e3}, {"stiffness", x.stiffness}});
+      list.push_back({{"name", x.joint}, {"angle", std::round(platform::degrees(x.angle) * 1e3) / 1e3}, {"stiffness", x.stiffness}});
     reply(res, 200, {{"joints", list}, {"fresh", fresh}, {"by_hand", p->can_move_by_hand()}});
   });
   http.Put(R"(/api/v1/joints/([^/]+)/stiffness)", [this, panel, joint, later](const Request& req, Response& res) {
@@ -78,7 +77,7 @@ void ManagerServer::Impl::joint_routes() {
     for (const auto& x : r)
       if (x.joint == *j && x.stiffness > 0)
         return fail(res, 409, *j + " is stiff: turn its stiffness off first (PUT /api/v1/joints/" + *j + "/stiffness)");
-    later(res, [p, name = *j, rad = *a * kDeg] { p->move_by_hand(name, rad); });
+    later(res, [p, name = *j, rad = platform::radians(*a)] { p->move_by_hand(name, rad); });
   });
 }
 

@@ -2,11 +2,11 @@
 // save with a diff against disk), their mirror, and trying one -- whole, one step, or up to a
 // step -- through FixMove on the running robot (docs/manager-api.md, "Movements").
 #include <cmath>
-#include <numbers>
 
 #include "platform/movement_file.hpp"
 #include "platform/movement_mirror.hpp"
 #include "platform/movement_steps.hpp"
+#include "platform/angles.hpp"
 #include "tools/manager/json_view.hpp"
 #include "tools/manager/movement_store.hpp"
 #include "tools/manager/movement_trial.hpp"
@@ -20,7 +20,6 @@ using httplib::Response;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kMaxBallOffset = 0.5;  // m from the foot: further is not "in front of" it
 
 json sequence_json(const platform::JointSequence& s) {
@@ -28,7 +27,7 @@ json sequence_json(const platform::JointSequence& s) {
   for (const auto& a : s.angles) {
     json row = json::array();
     // Degrees as the file has them: radians back to degrees gives 59.99999999999999 for 60.
-    for (double v : a) row.push_back(std::round(v / kDeg * 1e6) / 1e6);
+    for (double v : a) row.push_back(std::round(platform::degrees(v) * 1e6) / 1e6);
     angles.push_back(row);
   }
   return {{"name", s.name}, {"joints", s.joints}, {"angles", angles}, {"times", s.times}, {"steps", platform::step_times(s)}};
@@ -43,9 +42,10 @@ json read_json(const platform::MovementRead& r) {
 
 json robot_json(const platform::RobotConfig& cfg) {
   json joints = json::object();
-  for (const auto& [name, r] : cfg.joints) joints[name] = {{"min", r.min / kDeg}, {"max", r.max / kDeg}, {"max_speed", r.max_speed}};
+  for (const auto& [name, r] : cfg.joints)
+    joints[name] = {{"min", platform::degrees(r.min)}, {"max", platform::degrees(r.max)}, {"max_speed", r.max_speed}};
   json standing = json::object();
-  for (const auto& [name, a] : cfg.standing) standing[name] = a / kDeg;
+  for (const auto& [name, a] : cfg.standing) standing[name] = platform::degrees(a);
   const auto& b = cfg.body;
   return {{"name", cfg.name},
           {"joints", joints},

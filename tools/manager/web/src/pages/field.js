@@ -2,6 +2,7 @@
 // the robot believes (the ball as Perception places it, its pose from the goals). Click to
 // place the ball, drag the robot to place it; pause, step and speed.
 import { h, svg, setText, fmt } from '../dom.js';
+import { Poll } from '../poll.js';
 
 const GOAL_COLOURS = { yellow: '#e8d21d', sky_blue: '#3aa6e8' };
 
@@ -23,6 +24,10 @@ export class FieldPage {
     this.svg = svg('svg', { class: 'field', 'data-role': 'field' });
     this.el.append(this.svg);
     this.truth = null;
+    this.poll = new Poll(app.api, '/sim', 100, {
+      data: (t) => { this.truth = t; this.draw(); },
+      missing: () => setText(this.info, 'no simulator in this process'),
+    });
     this.drawn = null;  // the field the static drawing is for
     this.svg.addEventListener('click', (e) => this.click(e));
     this.svg.addEventListener('pointerdown', (e) => this.dragStart(e));
@@ -31,28 +36,11 @@ export class FieldPage {
   }
 
   show() {
-    this.poll();
-    this.timer = setInterval(() => this.poll(), 100);
+    this.poll.start();
   }
 
   hide() {
-    clearInterval(this.timer);
-  }
-
-  async poll() {
-    if (this.polling) return;
-    this.polling = true;
-    try {
-      this.truth = await this.app.api.get('/sim');
-      this.draw();
-    } catch (e) {
-      if (e.status === 404) {
-        setText(this.info, 'no simulator in this process');
-        this.hide();
-      }
-    } finally {
-      this.polling = false;
-    }
+    this.poll.stop();
   }
 
   update() {}  // the beliefs are read from the last snapshot when the truth is drawn

@@ -3,6 +3,7 @@
 // GameController's buttons. They work while the referee's clock is off (otherwise it would
 // move the game on over a person's head), as at a match the GameController's operator does.
 import { h, setText, fmt } from '../dom.js';
+import { Poll } from '../poll.js';
 
 const STATES = ['initial', 'ready', 'set', 'playing', 'finished'];
 const PENALTIES = ['pushing', 'illegal_ball_contact', 'illegal_motion_in_set', 'inactive_player', 'illegal_position',
@@ -48,32 +49,18 @@ export class GamePage {
       h('h2', 'the game so far'),
       this.records);
     this.view = null;
+    this.poll = new Poll(app.api, '/game', 250, {
+      data: (g) => { this.view = g; this.draw(); },
+      missing: () => { this.none.hidden = false; this.controls.hidden = true; },
+    });
   }
 
   show() {
-    this.poll();
-    this.timer = setInterval(() => this.poll(), 250);
+    this.poll.start();
   }
 
   hide() {
-    clearInterval(this.timer);
-  }
-
-  async poll() {
-    if (this.polling) return;
-    this.polling = true;
-    try {
-      this.view = await this.app.api.get('/game');
-      this.draw();
-    } catch (e) {
-      if (e.status === 404) {
-        this.none.hidden = false;
-        this.controls.hidden = true;
-        this.hide();
-      }
-    } finally {
-      this.polling = false;
-    }
+    this.poll.stop();
   }
 
   update() {
