@@ -128,6 +128,12 @@ std::optional<Penalty> penalty_from_name(std::string_view name) {
   return std::nullopt;
 }
 
+const RobotInfo* ControlMessage::robot(std::uint8_t team_number, std::uint8_t player_number) const {
+  const int t = team_index(team_number);
+  if (t < 0 || player_number < 1 || player_number > kMaxPlayers) return nullptr;
+  return &teams[static_cast<std::size_t>(t)].players[player_number - 1u];
+}
+
 int ControlMessage::team_index(std::uint8_t team_number) const {
   if (teams[0].team_number == team_number) return 0;
   if (teams[1].team_number == team_number) return 1;

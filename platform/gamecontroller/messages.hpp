@@ -79,6 +79,8 @@ struct ControlMessage {
 
   // 0 or 1 if one of the teams has this number, else -1.
   int team_index(std::uint8_t team_number) const;
+  // A player's penalty, or null if no team has that number or the player number is not 1..20.
+  const RobotInfo* robot(std::uint8_t team_number, std::uint8_t player_number) const;
 };
 
 struct ReturnMessage {

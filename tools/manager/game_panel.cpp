@@ -26,10 +26,8 @@ void GamePanel::publish(const std::function<void(const char*, const nlohmann::js
   }
   if (say && heard_.counts.accepted > 0) {
     const gc::ControlMessage& m = heard_.message;
-    const int us = m.team_index(v.team);
-    const gc::RobotInfo me = us >= 0 && v.player >= 1 && v.player <= gc::kMaxPlayers
-                                 ? m.teams[static_cast<std::size_t>(us)].players[v.player - 1u]
-                                 : gc::RobotInfo{};
+    const gc::RobotInfo* ours = m.robot(v.team, v.player);
+    const gc::RobotInfo me = ours ? *ours : gc::RobotInfo{};
     if (m.state != told_state_ || me.penalty != told_penalty_)
       say("game", {{"state", gc::state_name(m.state)},
                    {"penalty", gc::penalty_name(me.penalty)},
@@ -71,10 +69,8 @@ nlohmann::json game_json(const GameView& v) {
                      {"penalties", penalties}});
   }
   json me = nullptr;
-  if (us >= 0 && v.player >= 1 && v.player <= gc::kMaxPlayers) {
-    const gc::RobotInfo& r = m.teams[static_cast<std::size_t>(us)].players[v.player - 1u];
-    me = {{"penalty", gc::penalty_name(r.penalty)}, {"secs_till_unpenalised", r.secs_till_unpenalised}};
-  }
+  if (const gc::RobotInfo* r = heard ? m.robot(v.team, v.player) : nullptr)
+    me = {{"penalty", gc::penalty_name(r->penalty)}, {"secs_till_unpenalised", r->secs_till_unpenalised}};
   json records = json::array();
   for (const auto& r : v.records) records.push_back({{"t", r.t}, {"what", r.what}});
   json out = {{"team", v.team},

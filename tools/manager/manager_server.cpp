@@ -58,6 +58,12 @@ int component_id(const LiveState& s, const std::string& name, httplib::Response&
   return id;
 }
 
+std::string string_member(const json& body, const char* key, std::string otherwise) {
+  const auto it = body.find(key);
+  if (it == body.end()) return otherwise;
+  return it->is_string() ? it->get<std::string>() : std::string();
+}
+
 std::optional<double> number_member(const json& body, const char* key, httplib::Response& res, std::optional<double> otherwise) {
   const auto it = body.find(key);
   if (it == body.end()) {

@@ -59,8 +59,7 @@ void ManagerServer::Impl::game_routes() {
     if (!p) return;
     const auto body = json_body(req, res);
     if (!body) return;
-    const auto it = body->find("state");
-    const auto s = it != body->end() && it->is_string() ? gc::state_from_name(it->get<std::string>()) : std::nullopt;
+    const auto s = gc::state_from_name(string_member(*body, "state"));
     if (!s) return fail(res, 400, "expected \"state\": initial, ready, set, playing, finished or standby");
     press(res, p, [s = *s](platform::sim::SimGame& g, double now) { g.press_state(s, now); });
   });
@@ -69,9 +68,7 @@ void ManagerServer::Impl::game_routes() {
     if (!p) return;
     const auto body = json_body(req, res, true);
     if (!body) return;
-    const auto it = body->find("penalty");
-    const std::string name = it == body->end() ? "pushing" : it->is_string() ? it->get<std::string>() : "";
-    const auto pen = gc::penalty_from_name(name);
+    const auto pen = gc::penalty_from_name(string_member(*body, "penalty", "pushing"));
     if (!pen || *pen == gc::Penalty::None) return fail(res, 400, "\"penalty\" must be one of the league's penalty names, e.g. pushing");
     const auto secs = number_member(*body, "secs", res, 45.0);
     if (!secs) return;
@@ -86,8 +83,7 @@ void ManagerServer::Impl::game_routes() {
     if (!p) return;
     const auto body = json_body(req, res);
     if (!body) return;
-    const auto it = body->find("team");
-    const std::string team = it != body->end() && it->is_string() ? it->get<std::string>() : "";
+    const std::string team = string_member(*body, "team");
     if (team != "ours" && team != "theirs") return fail(res, 400, "expected \"team\": \"ours\" or \"theirs\"");
     if (p->view().link.message.state != static_cast<std::uint8_t>(gc::State::Playing))
       return fail(res, 409, "a goal counts only while playing");

@@ -60,6 +60,9 @@ std::optional<nlohmann::json> json_body(const httplib::Request& req, httplib::Re
 bool published(const ManagerChannel& channel, LiveState& s, httplib::Response& res);
 // A component of the published shape by name, or a 404 answer and -1.
 int component_id(const LiveState& s, const std::string& name, httplib::Response& res);
+// A string member of a JSON body; `otherwise` if it is absent, empty if it is not a string (every
+// caller refuses an empty one with what it expects).
+std::string string_member(const nlohmann::json& body, const char* key, std::string otherwise = {});
 // A finite number member of a JSON body, or a 400 answer.
 std::optional<double> number_member(const nlohmann::json& body, const char* key, httplib::Response& res,
                                     std::optional<double> otherwise = std::nullopt);
