@@ -1,9 +1,9 @@
-# Fuzz targets (issue 10): one file per kind of user file, each a libFuzzer entry point.
-#   -DACTIVA_FUZZ=ON (clang): fuzz_<target>, with -fsanitize=fuzzer,address,undefined;
+# Fuzz targets (issue 10): one file per kind of user file or request, each a libFuzzer entry point.
+#   every build: fuzz_<target>_replay runs the entry point over fuzz/regressions/<target>/ (the
+#     crash inputs fuzzing found) and the seed folders, as a ctest test.
+#   -DACTIVA_FUZZ=ON (clang) also: fuzz_<target>, with -fsanitize=fuzzer,address,undefined;
 #     tools/fuzz.sh builds them (target activa_fuzzers) and runs each with its seed folders.
-#   otherwise: fuzz_<target>_replay runs the same entry point over fuzz/regressions/<target>/
-#     (the crash inputs fuzzing found) and the seed folders, as a ctest test.
-set(fuzz_targets behavior_check behavior_run movement calibration scenario gamecontroller)
+set(fuzz_targets behavior_check behavior_run movement calibration scenario gamecontroller manager)
 set(behavior_seeds behaviors tests/data examples)
 set(fuzz_seeds_behavior_check ${behavior_seeds})
 set(fuzz_seeds_behavior_run ${behavior_seeds})
@@ -11,6 +11,8 @@ set(fuzz_seeds_movement motions)
 set(fuzz_seeds_calibration primitives/vision/calibration fuzz/seeds/calibration)
 set(fuzz_seeds_scenario platform/scenarios tests/data/scenarios examples)
 set(fuzz_seeds_gamecontroller fuzz/seeds/gamecontroller)
+set(fuzz_seeds_manager fuzz/seeds/manager)
+set(fuzz_extra_libs_manager activa_runner activa_manager)
 
 set(fuzz_libs activa_language activa_platform activa_vision
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,activa_primitives>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,activa_examples>")
@@ -26,18 +28,20 @@ foreach(t IN LISTS fuzz_targets)
   foreach(s IN LISTS fuzz_seeds_${t})
     list(APPEND dirs ${ACTIVA_SOURCE_DIR}/${s})
   endforeach()
+  add_executable(fuzz_${t}_replay ${t}.cpp replay_main.cpp)
+  add_test(NAME fuzz_replay_${t} COMMAND fuzz_${t}_replay ${dirs})
+  set(exes fuzz_${t}_replay)
   if(ACTIVA_FUZZ)
     list(JOIN dirs " " seeds)
     file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seeds_${t}.txt "${seeds}\n")
     add_executable(fuzz_${t} ${t}.cpp)
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
     add_dependencies(activa_fuzzers fuzz_${t})
-    set(exe fuzz_${t})
-  else()
-    add_executable(fuzz_${t}_replay ${t}.cpp replay_main.cpp)
-    set(exe fuzz_${t}_replay)
-    add_test(NAME fuzz_replay_${t} COMMAND ${exe} ${dirs})
+    list(APPEND exes fuzz_${t})
   endif()
-  target_include_directories(${exe} PRIVATE ${ACTIVA_SOURCE_DIR})
-  target_link_libraries(${exe} PRIVATE ${fuzz_libs} activa_warnings)
+  foreach(exe IN LISTS exes)
+    target_include_directories(${exe} PRIVATE ${ACTIVA_SOURCE_DIR})
+    target_compile_definitions(${exe} PRIVATE ACTIVA_SOURCE_DIR="${ACTIVA_SOURCE_DIR}")
+    target_link_libraries(${exe} PRIVATE ${fuzz_libs} ${fuzz_extra_libs_${t}} activa_warnings)
+  endforeach()
 endforeach()

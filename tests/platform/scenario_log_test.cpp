@@ -10,6 +10,7 @@
 #include "platform/sim/scenario.hpp"
 #include "platform/sim/run_scenario.hpp"
 #include "sim_fixture.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace activa::platform {
 namespace {
@@ -137,7 +138,8 @@ TEST(Replay, WritesPngFrames) {
   sim->robot().walk(WalkCommand{1, 0, 0.3});
   run(*sim, 5.0);
   EXPECT_GE(replay.samples().size(), 10u);
-  const std::string path = (std::filesystem::temp_directory_path() / "activa_replay_test.png").string();
+  const test::TempDir tmp;
+  const std::string path = tmp.file("replay.png");
   ASSERT_TRUE(replay.write_summary(path));
   EXPECT_GT(std::filesystem::file_size(path), 1000u);
   std::filesystem::remove(path);
@@ -152,8 +154,8 @@ namespace {
 
 TEST(RunScenario, WritesLogReplayAndFrames) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "activa_run_test";
-  fs::remove_all(dir);
+  const test::TempDir tmp;
+  const fs::path dir = tmp.file("run");
   auto s = load_scenario(platform_dir() + "/scenarios/push_and_obstacle.yaml");
   ASSERT_TRUE(s.ok()) << s.message();
   s.value->duration = 35;

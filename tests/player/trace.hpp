@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "engine/language/behavior_library.hpp"
 #include "engine/core/engine.hpp"
 #include "engine/language/fsm_component.hpp"
@@ -112,7 +114,7 @@ inline PlayerRun run_traced(const platform::Scenario& scenario, tools::SimRunOpt
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::filesystem::path own = std::filesystem::temp_directory_path() /
                                     (std::string("activa-log-") + (info ? info->test_suite_name() : "x") + "-" +
-                                     (info ? info->name() : "y"));
+                                     (info ? info->name() : "y") + "-" + std::to_string(::getpid()));
   std::filesystem::create_directories(own);
   const std::string dir = log_dir.empty() ? own.string() : log_dir;
   options.run.log_path = dir + "/run.jsonl";

@@ -7,14 +7,18 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 namespace activa::test {
 
 class TempDir {
  public:
-  // `suffix` tells apart two folders of one test (the name is the test's).
+  // `suffix` tells apart two folders of one test (the name is the test's; the process id tells
+  // apart the same test run at once from two build folders).
   explicit TempDir(const std::string& suffix = "") {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("activa-") + (info ? info->test_suite_name() : "x") + "-" + (info ? info->name() : "y") + suffix;
+    std::string name = std::string("activa-") + (info ? info->test_suite_name() : "x") + "-" + (info ? info->name() : "y") + suffix + "-" +
+                       std::to_string(::getpid());
     path_ = std::filesystem::temp_directory_path() / name;
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);

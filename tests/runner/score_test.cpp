@@ -1,0 +1,121 @@
+// The acceptance run at scale: shards that cover the range once, JSON lines that keep a start
+// exactly, and the merge of shards that equals the run of the whole range.
+#include "tools/runner/score.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "tests/support/temp_dir.hpp"
+
+namespace activa::tools {
+namespace {
+
+TEST(ScoreShards, EveryStartIsInExactlyOneShard) {
+  for (const int n : {1, 2, 3, 4, 7, 25}) {
+    std::multiset<std::uint64_t> seen;
+    std::size_t largest = 0, smallest = 1000;
+    for (int k = 1; k <= n; ++k) {
+      const auto seeds = shard_seeds(21, 20, Shard{k, n});
+      seen.insert(seeds.begin(), seeds.end());
+      largest = std::max(largest, seeds.size());
+      smallest = std::min(smallest, seeds.size());
+    }
+    ASSERT_EQ(seen.size(), 20u) << n << " shards";
+    for (std::uint64_t s = 21; s < 41; ++s) EXPECT_EQ(seen.count(s), 1u) << "seed " << s << ", " << n << " shards";
+    EXPECT_LE(largest - smallest, 1u) << n << " shards are balanced";
+  }
+}
+
+TEST(ScoreShards, TheShardIsKOfN) {
+  const auto s = parse_shard("3/4");
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(s->index, 3);
+  EXPECT_EQ(s->count, 4);
+  for (const char* bad : {"0/4", "5/4", "1/0", "a/b", "1/4x", "14", "", "/", "-1/4", "1/100001"}) {
+    const auto r = parse_shard(bad);
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_NE(r.message().find("expected K/N"), std::string::npos) << r.message();
+  }
+}
+
+TEST(ScoreLines, ARecordReadsBackExactly) {
+  const test::TempDir dir;
+  StartResult a{7, 120, 53.123456789012, 1, 2, 3, 251.5, 9876.25, 1600};
+  StartResult b{8, 120, -1, 0, 0, 0, 0, 0, 0};
+  const std::string path = dir.write("s.jsonl", to_json_line(a) + "\n" + to_json_line(b) + "\n");
+  const auto read = read_start_lines({path});
+  ASSERT_TRUE(read.ok()) << read.message();
+  ASSERT_EQ(read->size(), 2u);
+  const StartResult& r = (*read)[0];
+  EXPECT_EQ(r.seed, 7u);
+  EXPECT_EQ(r.goal_s, a.goal_s);  // exactly: the merge must print what the run printed
+  EXPECT_EQ(r.own_goals, 1);
+  EXPECT_EQ(r.falls, 2);
+  EXPECT_EQ(r.camera_switches, 3);
+  EXPECT_EQ(r.cpu_max_us, 9876.25);
+  EXPECT_EQ(r.frames, 1600u);
+  EXPECT_EQ((*read)[1].goal_s, -1);
+}
+
+TEST(ScoreLines, WhatIsNotARecordIsALocatedError) {
+  const test::TempDir dir;
+  const std::string good = to_json_line(StartResult{1, 120, 10, 0, 0, 0, 1, 2, 3});
+  const std::string a = dir.write("a.jsonl", good + "\n{\"seed\": 2}\nnot json\n" +
+                                                to_json_line(StartResult{3, 60, 10, 0, 0, 0, 1, 2, 3}) + "\n");
+  const std::string b = dir.write("b.jsonl", "\n" + good + "\n");
+  const auto read = read_start_lines({a, b, dir.file("missing.jsonl")});
+  ASSERT_FALSE(read.ok());
+  const std::string m = read.message();
+  EXPECT_NE(m.find(a + ":2:1: error: not a start's record of activa score --jsonl: no 'limit_s'"), std::string::npos) << m;
+  EXPECT_NE(m.find(a + ":3:1: error: not a start's record of activa score --jsonl: not JSON"), std::string::npos) << m;
+  EXPECT_NE(m.find(a + ":4:1: error: limit 60.0 s, but 120.0 s at " + a + ":1"), std::string::npos) << m;
+  EXPECT_NE(m.find(b + ":2:1: error: seed 1 again (first at " + a + ":1)"), std::string::npos) << m;
+  EXPECT_NE(m.find("missing.jsonl: error: cannot open file"), std::string::npos) << m;
+}
+
+// What a start reports but its CPU, which is measured and so differs between two runs.
+std::string played(const StartResult& s) { return start_line(s) + " " + std::to_string(s.frames); }
+std::string without_cpu(const std::string& summary) { return summary.substr(0, summary.find("sense-think-act")); }
+
+TEST(ScoreMerge, FourShardsMergedEqualTheSingleRun) {
+  // Seeds 12 to 15 with 30 s each: one scores within the limit (13, at 24.5 s), the others do
+  // not, so both kinds of record are compared.
+  constexpr std::uint64_t kFirst = 12, kStarts = 4;
+  constexpr double kLimit = 30;
+  const SimRunOptions o;
+  std::vector<StartResult> single;
+  for (const std::uint64_t seed : shard_seeds(kFirst, kStarts, Shard{})) {
+    const auto r = run_start(seed, kLimit, o);
+    ASSERT_TRUE(r.ok()) << r.message();
+    single.push_back(*r);
+  }
+  const test::TempDir dir;
+  std::vector<std::string> files;
+  for (int k = 4; k >= 1; --k) {  // in any order
+    std::string lines;
+    for (const std::uint64_t seed : shard_seeds(kFirst, kStarts, Shard{k, 4})) {
+      const auto r = run_start(seed, kLimit, o);
+      ASSERT_TRUE(r.ok()) << r.message();
+      lines += to_json_line(*r) + "\n";
+    }
+    files.push_back(dir.write("shard" + std::to_string(k) + ".jsonl", lines));
+  }
+  const auto merged = read_start_lines(files);
+  ASSERT_TRUE(merged.ok()) << merged.message();
+  ASSERT_EQ(merged->size(), single.size());
+  std::vector<StartResult> sorted = *merged;
+  std::sort(sorted.begin(), sorted.end(), [](const StartResult& a, const StartResult& b) { return a.seed < b.seed; });
+  int goals = 0;
+  for (std::size_t i = 0; i < single.size(); ++i) {
+    EXPECT_EQ(played(sorted[i]), played(single[i]));
+    goals += single[i].goal_s >= 0;
+  }
+  EXPECT_GT(goals, 0) << "the range should hold a goal, or the test compares only misses";
+  EXPECT_LT(goals, static_cast<int>(kStarts)) << "the range should hold a miss, or the test compares only goals";
+  EXPECT_EQ(without_cpu(score_summary(*merged)), without_cpu(score_summary(single)));
+  EXPECT_NE(score_summary(single).find("sense-think-act CPU per camera cycle: median "), std::string::npos);
+}
+
+}  // namespace
+}  // namespace activa::tools
