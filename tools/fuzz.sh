@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Fuzzes every kind of file and datagram activa reads from a user or the network (fuzz/*.cpp):
-# builds the libFuzzer targets with clang, ASan and UBSan in build-fuzz/ and runs each for
-# SECONDS (default 60) from its seed folders and its regression inputs. A crash, a hang
+# builds the libFuzzer targets with clang, ASan and UBSan (in $ACTIVA_FUZZ_BUILD, default
+# build-fuzz/; tools/test.sh uses its build-asan/, configured the same) and runs each for SECONDS
+# (default 60) from its seed folders and its regression inputs. A crash, a hang
 # (-timeout) or a memory blow-up (-rss_limit_mb) stops that target and leaves the input in
-# build-fuzz/findings/TARGET/; copy it to fuzz/regressions/TARGET/ to keep it as a test (every
+# BUILD/findings/TARGET/; copy it to fuzz/regressions/TARGET/ to keep it as a test (every
 # build replays those with ctest). Prints executions per target; exits non-zero on a finding.
 #   tools/fuzz.sh [SECONDS] [TARGET...]
 # ACTIVA_FUZZ_SEED=N makes the search repeat itself (the same inputs in the same order; how far
@@ -17,21 +18,22 @@ if ! command -v clang++ >/dev/null; then
   echo "fuzz: clang++ is missing (apt-get install clang libclang-rt-14-dev; tools/install-deps.sh does it)" >&2
   exit 1
 fi
-cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DACTIVA_FUZZ=ON -DACTIVA_BUILD_BENCH=OFF \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" >/dev/null
-cmake --build build-fuzz -j"$jobs" --target activa_fuzzers
+source tools/sanitizer_flags.sh
+build=${ACTIVA_FUZZ_BUILD:-build-fuzz}
+cmake -S . -B "$build" "${asan_fuzz_flags[@]}" >/dev/null
+cmake --build "$build" -j"$jobs" --target activa_fuzzers
 targets=("$@")
 if ((${#targets[@]} == 0)); then
-  read -r -a targets < build-fuzz/fuzz/targets.txt
+  read -r -a targets < "$build"/fuzz/targets.txt
 fi
 status=0
 for t in "${targets[@]}"; do
-  corpus=build-fuzz/corpus/$t findings=build-fuzz/findings/$t
+  corpus=$build/corpus/$t findings=$build/findings/$t
   mkdir -p "$corpus" "$findings"
-  read -r -a seeds < "build-fuzz/fuzz/seeds_$t.txt"
-  log=build-fuzz/fuzz_$t.log
+  read -r -a seeds < "$build/fuzz/seeds_$t.txt"
+  log=$build/fuzz_$t.log
   # New inputs go to the first folder (the build's corpus); the seeds are only read.
-  if build-fuzz/fuzz/fuzz_"$t" "$corpus" "${seeds[@]}" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
+  if "$build"/fuzz/fuzz_"$t" "$corpus" "${seeds[@]}" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
        -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" ${ACTIVA_FUZZ_SEED:+-seed=$ACTIVA_FUZZ_SEED} \
        >"$log" 2>&1; then
     result=ok

@@ -4,6 +4,8 @@
 
 namespace activa::manager {
 
+std::string json_text(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
+
 using nlohmann::json;
 
 namespace {
@@ -53,7 +55,7 @@ std::optional<double> value_from_json(const PortSpec& spec, const json& j, std::
   }
   const double v = j.get<double>();
   if (!std::isfinite(v) || v < spec.min || v > spec.max) {
-    why = spec.name + " = " + j.dump() + " is out of its range [" + spec.format(spec.min) + ", " + spec.format(spec.max) + "]";
+    why = spec.name + " = " + json_text(j) + " is out of its range [" + spec.format(spec.min) + ", " + spec.format(spec.max) + "]";
     return std::nullopt;
   }
   return v;

@@ -12,6 +12,10 @@
 
 namespace activa::manager {
 
+// JSON text that never throws: a string holding invalid UTF-8 (a name from a request's path, a
+// parse error quoting the byte a client sent) is written with U+FFFD in its place.
+std::string json_text(const nlohmann::json& j);
+
 nlohmann::json value_json(const PortSpec& spec, double v);
 // A value a client sent for `spec`: a number in [min, max], a bool, or an enum choice (by name
 // or index). nullopt with `why` if it is none of these; never clamped.

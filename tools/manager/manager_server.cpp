@@ -19,7 +19,7 @@ using nlohmann::json;
 
 void reply(httplib::Response& res, int status, const json& body) {
   res.status = status;
-  res.set_content(body.dump(), "application/json");
+  res.set_content(json_text(body), "application/json");
 }
 
 void fail(httplib::Response& res, int status, const std::string& message) {
@@ -87,7 +87,7 @@ std::shared_ptr<const std::string> ManagerServer::Impl::snapshot_text() {
     json j = s.shape ? components_json(s, false) : json::object();
     if (parts.behaviors_generation) j["behaviors_generation"] = parts.behaviors_generation();
     if (parts.debugger) j["debug"] = debug_json(parts.debugger->status());
-    cache = std::make_shared<const std::string>(j.dump());
+    cache = std::make_shared<const std::string>(json_text(j));
     cache_version = v;
   }
   return cache;

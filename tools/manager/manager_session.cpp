@@ -228,12 +228,12 @@ void ManagerSession::transition(const Component& machine, const std::string& fro
 void ManagerSession::diagnostic(const Diagnostic& d) { event("diagnostic", diagnostic_fields(d)); }
 
 void ManagerSession::event(const std::string& type, const nlohmann::json& fields) {
-  channel_.event(type, fields.dump(), nanos_to_seconds(host_.engine.clock().now()));
+  channel_.event(type, json_text(fields), nanos_to_seconds(host_.engine.clock().now()));
 }
 
 void ManagerSession::reload_report(const Diagnostics& d) {
-  for (const auto& x : d) channel_.post_event("diagnostic", diagnostic_fields(x).dump());
-  if (has_errors(d)) channel_.post_event("reload_rejected", nlohmann::json{{"errors", to_text(d)}}.dump());
+  for (const auto& x : d) channel_.post_event("diagnostic", json_text(diagnostic_fields(x)));
+  if (has_errors(d)) channel_.post_event("reload_rejected", json_text(nlohmann::json{{"errors", to_text(d)}}));
 }
 
 }  // namespace activa::manager

@@ -5,6 +5,7 @@
 
 #include "platform/angles.hpp"
 #include "tools/manager/joint_panel.hpp"
+#include "tools/manager/json_view.hpp"
 #include "tools/manager/server_internal.hpp"
 
 namespace activa::manager {
@@ -59,7 +60,7 @@ void ManagerServer::Impl::joint_routes() {
     ManagerChannel* ch = parts.channel;
     later(res, [p, ch, name = *j, v = *s] {
       const bool applied = p->set_stiffness(name, v);
-      ch->post_event("stiffness", json{{"joint", name}, {"stiffness", v}, {"applied", applied}}.dump());
+      ch->post_event("stiffness", json_text(json{{"joint", name}, {"stiffness", v}, {"applied", applied}}));
     });
   });
   post(R"(/api/v1/joints/([^/]+)/move)", [panel, joint, later](const Request& req, Response& res) {

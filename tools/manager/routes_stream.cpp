@@ -59,7 +59,7 @@ void ManagerServer::Impl::stream_routes() {
           std::string out;
           parts.channel->events_since(cur->last_event, cur->events);
           for (const auto& e : cur->events) {
-            out += "id: " + std::to_string(e.seq) + "\nevent: event\ndata: " + event_json(e).dump() + "\n\n";
+            out += "id: " + std::to_string(e.seq) + "\nevent: event\ndata: " + json_text(event_json(e)) + "\n\n";
             cur->last_event = e.seq;
           }
           out += "event: snapshot\ndata: ";
