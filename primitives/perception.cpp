@@ -13,6 +13,7 @@
 #include "platform/paths.hpp"
 #include "platform/robot.hpp"
 #include "primitives/vision/geometry.hpp"
+#include "primitives/calibration_swap.hpp"
 #include "primitives/perception_observer.hpp"
 #include "primitives/perception_settings.hpp"
 #include "primitives/vision/vision.hpp"
@@ -101,6 +102,8 @@ class Perception : public Component {
                            : s == StimulusChoice::AnyBall    ? Stimulus::AnyBall
                            : s == StimulusChoice::Everything ? Stimulus::Everything
                                                              : Stimulus::Ball;
+    // A table applied from the Manager comes in here, between two frames.
+    if (auto* swap = ctx.find<CalibrationSwap>()) swap->take(vision_);
     const Detections& d = vision_.process(*f, which);
     if (const auto* obs = ctx.find<PerceptionObserver>(); obs && obs->on_frame) obs->on_frame(*f, vision_);
     const PinholeCamera cam = PinholeCamera::from(robot.intrinsics(want), f->width, f->height);

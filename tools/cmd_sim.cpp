@@ -115,6 +115,7 @@ int run(const SimArgs& a) {
     manager::ManagerOptions m;
     m.listen = *manager_at;
     m.token_file = a.manager_token_file;
+    m.calibration_dir = a.out + "/calibration";  // the Manager's colour calibrations
     m.speed = listen ? 1.0 : a.speed >= 0 ? a.speed : 1.0;  // a real GameController keeps the wall clock
     o.run.realtime = false;
     o.manager = m;

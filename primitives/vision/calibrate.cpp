@@ -9,6 +9,8 @@
 #include "engine/files/user_file.hpp"
 #include "engine/files/yaml_reader.hpp"
 #include "platform/replay/frame_file.hpp"
+#include "primitives/vision/brush.hpp"
+#include "primitives/vision/colour_samples.hpp"
 
 namespace activa::perception {
 namespace {
@@ -23,6 +25,16 @@ struct Err {
   }
 };
 
+std::optional<int> integer(const YAML::Node& v, Err& err, const std::string& what) {
+  std::int64_t x = 0;
+  const NumberProblem p = is_plain(v) ? read_integer(v.Scalar(), x) : NumberProblem::NotANumber;
+  if (p != NumberProblem::None || x < INT32_MIN || x > INT32_MAX) {
+    err(v, what + ": '" + (v.IsScalar() ? v.Scalar() : std::string("?")) + "' is not an integer" + number_hint(p));
+    return std::nullopt;
+  }
+  return static_cast<int>(x);
+}
+
 std::optional<std::vector<int>> ints(const YAML::Node& n, std::size_t count, Err& err, const std::string& what) {
   if (!n.IsSequence() || (count && n.size() != count)) {
     err(n, what + " must be a list of " + std::to_string(count) + " integers");
@@ -30,13 +42,9 @@ std::optional<std::vector<int>> ints(const YAML::Node& n, std::size_t count, Err
   }
   std::vector<int> out;
   for (const auto& v : n) {
-    std::int64_t x = 0;
-    const NumberProblem p = is_plain(v) ? read_integer(v.Scalar(), x) : NumberProblem::NotANumber;
-    if (p != NumberProblem::None || x < INT32_MIN || x > INT32_MAX) {
-      err(v, what + ": '" + (v.IsScalar() ? v.Scalar() : std::string("?")) + "' is not an integer" + number_hint(p));
-      return std::nullopt;
-    }
-    out.push_back(static_cast<int>(x));
+    const auto x = integer(v, err, what);
+    if (!x) return std::nullopt;
+    out.push_back(*x);
   }
   return out;
 }
@@ -64,8 +72,7 @@ Result<CalibrationReport> calibrate_from_annotations(const std::string& annotati
 
   CalibrationReport rep;
   rep.calibration.source = annotation_path;
-  // Samples per class, keyed by quantised cell (the table's resolution) to keep the file small.
-  std::array<std::map<int, std::uint32_t>, kColourClassCount> samples;
+  ColourSamples samples;
   {
     const YAML::Node root = reader.parse(*text.value);
     if (!root) return Result<CalibrationReport>::failure(std::move(reader.diagnostics()));
@@ -96,10 +103,10 @@ Result<CalibrationReport> calibrate_from_annotations(const std::string& annotati
     std::unordered_map<std::string, std::optional<platform::Frame>> cache;
     for (const auto& r : regions) {
       if (!r.IsMap()) {
-        err(r, "a region must be a mapping {frame, class, box|ellipse|polygon}");
+        err(r, "a region must be a mapping {frame, class, box|ellipse|polygon|brush}");
         continue;
       }
-      reader.check_keys(r, {"frame", "class", "box", "ellipse", "polygon"}, "a region");
+      reader.check_keys(r, {"frame", "class", "box", "ellipse", "polygon", "brush", "grow"}, "a region");
       const auto& fn = r["frame"];
       const auto& cn = r["class"];
       if (!fn || !cn) {
@@ -129,14 +136,46 @@ Result<CalibrationReport> calibrate_from_annotations(const std::string& annotati
       enum { Box, Ellipse, Polygon } shape = Box;
       const YAML::Node* shape_node = nullptr;
       int shapes = 0;
-      for (const char* key : {"box", "ellipse", "polygon"}) {
+      for (const char* key : {"box", "ellipse", "polygon", "brush"}) {
         if (r[key]) ++shapes;
       }
       if (shapes != 1) {
-        err(r, "a region needs exactly one of 'box', 'ellipse', 'polygon'");
+        err(r, "a region needs exactly one of 'box', 'ellipse', 'polygon', 'brush'");
+        continue;
+      }
+      if (r["grow"] && !r["brush"]) {
+        err(r["grow"], "'grow' belongs to a 'brush' region");
         continue;
       }
       YAML::Node sn;
+      if (r["brush"]) {  // a stroke of the Manager's calibration brush: exactly the pixels it took
+        auto v = ints(r["brush"], 3, err, "brush [x, y, radius]");
+        if (!v) continue;
+        Brush b{(*v)[0], (*v)[1], (*v)[2], 0};
+        if (b.x < 0 || b.y < 0 || b.x >= img.width || b.y >= img.height) {
+          err(r["brush"], "brush centre (" + std::to_string(b.x) + ", " + std::to_string(b.y) + ") is outside the " +
+                              std::to_string(img.width) + "x" + std::to_string(img.height) + " frame");
+          continue;
+        }
+        if (b.radius < 0 || b.radius > kMaxBrushRadius) {
+          err(r["brush"], "brush radius must be in [0, " + std::to_string(kMaxBrushRadius) + "] pixels");
+          continue;
+        }
+        if (const auto& g = r["grow"]) {
+          const auto gv = integer(g, err, "grow");
+          if (!gv) continue;
+          if (*gv < 0 || *gv > kMaxBrushGrow) {
+            err(g, "grow must be in [0, " + std::to_string(kMaxBrushGrow) + "] YUV units");
+            continue;
+          }
+          b.grow = *gv;
+        }
+        const auto pixels = brush_pixels(view, b);
+        for (const Pixel& p : pixels) samples.add(*cls, view.at(p.x, p.y));
+        rep.pixels[index(*cls)] += static_cast<long>(pixels.size());
+        ++rep.regions[index(*cls)];
+        continue;
+      }
       if (r["box"] || r["ellipse"]) {
         shape = r["box"] ? Box : Ellipse;
         sn = r["box"] ? r["box"] : r["ellipse"];
@@ -179,8 +218,7 @@ Result<CalibrationReport> calibrate_from_annotations(const std::string& annotati
           } else if (shape == Polygon && !in_polygon(poly, x + 0.0, y + 0.0)) {
             continue;
           }
-          const Yuv c = view.at(x, y);
-          ++samples[index(*cls)][ColourTable::cell(c.y, c.u, c.v)];
+          samples.add(*cls, view.at(x, y));
           ++taken;
         }
       }
@@ -194,19 +232,7 @@ Result<CalibrationReport> calibrate_from_annotations(const std::string& annotati
   }
   if (!err.ok || reader.failed()) return Result<CalibrationReport>::failure(std::move(reader.diagnostics()));
   // One sample per cell at the cell's centre, weighted by its pixel count.
-  constexpr int half = (1 << ColourTable::kShift) / 2;
-  for (int c = 0; c < kColourClassCount; ++c) {
-    auto& out = rep.calibration.classes[c].samples;
-    for (const auto& [cell, count] : samples[c]) {
-      const int y = (cell >> (2 * ColourTable::kBits)) & (ColourTable::kSide - 1);
-      const int u = (cell >> ColourTable::kBits) & (ColourTable::kSide - 1);
-      const int v = cell & (ColourTable::kSide - 1);
-      out.push_back({{static_cast<std::uint8_t>((y << ColourTable::kShift) + half),
-                      static_cast<std::uint8_t>((u << ColourTable::kShift) + half),
-                      static_cast<std::uint8_t>((v << ColourTable::kShift) + half)},
-                     count});
-    }
-  }
+  samples.write_to(rep.calibration);
   ColourTable table;
   rep.table = table.build(rep.calibration);
   return reader.result(std::move(rep));

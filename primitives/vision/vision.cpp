@@ -1,5 +1,7 @@
 #include "primitives/vision/vision.hpp"
 
+#include <utility>
+
 namespace activa::perception {
 
 Vision::Vision() = default;
@@ -13,6 +15,11 @@ Diagnostics Vision::load_calibration(const std::string& path) {
 ColourTableStats Vision::set_calibration(const ColourCalibration& cal) {
   cal_ = cal;
   return table_.build(cal_);
+}
+
+void Vision::adopt(ColourCalibration& cal, ColourTable& table) {
+  std::swap(cal_, cal);
+  std::swap(table_, table);
 }
 
 const Detections& Vision::process(const std::uint8_t* yuyv, std::size_t bytes, int width, int height,

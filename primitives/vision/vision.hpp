@@ -26,6 +26,9 @@ class Vision {
   // and the diagnostics say why (empty: applied).
   Diagnostics load_calibration(const std::string& path);
   ColourTableStats set_calibration(const ColourCalibration& cal);
+  // Takes a calibration whose table was built elsewhere (off the control loop: an O(1) swap,
+  // no build); `cal` and `table` get the previous ones, to be freed elsewhere too.
+  void adopt(ColourCalibration& cal, ColourTable& table);
 
   // Processes one YUYV frame. Bad input (null, odd width, wrong byte count) gives a result
   // with `error` set and nothing visible.

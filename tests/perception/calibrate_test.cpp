@@ -107,7 +107,7 @@ TEST_F(Calibrate, EmptyRegion) {
 
 TEST_F(Calibrate, RegionWithoutShape) {
   EXPECT_EQ(first_error(std::string(kHead) + "  - {frame: f.yuyv, class: green}\n"),
-            "a.yaml:3:5: error: a region needs exactly one of 'box', 'ellipse', 'polygon'");
+            "a.yaml:3:5: error: a region needs exactly one of 'box', 'ellipse', 'polygon', 'brush'");
 }
 
 TEST_F(Calibrate, BadTableOptionUsesTheCalibrationRules) {

@@ -80,4 +80,14 @@ std::optional<std::vector<std::uint8_t>> FrameTap::png(platform::CameraId camera
   return bytes;
 }
 
+std::optional<platform::Frame> FrameTap::frame(platform::CameraId camera, int wait_ms) {
+  want();
+  const double asked = steady_seconds();
+  std::unique_lock<std::mutex> lock(mutex_);
+  const Slot& s = slots_[slot_of(camera)];
+  copied_.wait_for(lock, std::chrono::milliseconds(wait_ms), [&] { return s.valid && s.wall >= asked - kWatchSeconds; });
+  if (!s.valid) return std::nullopt;
+  return s.frame;
+}
+
 }  // namespace activa::manager

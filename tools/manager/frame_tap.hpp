@@ -42,6 +42,9 @@ class FrameTap {
   // PNG of the newest frame of `camera` (with the overlay if asked and available). Waits up to
   // `wait_ms` for a first frame (or for one newer than a stale one) while the loop copies.
   std::optional<std::vector<std::uint8_t>> png(platform::CameraId camera, bool overlay, int wait_ms, Info* info = nullptr);
+  // A copy of the newest frame of `camera` itself (the calibration session draws on it); waits
+  // as png() does.
+  std::optional<platform::Frame> frame(platform::CameraId camera, int wait_ms);
   void want();  // keeps the loop copying for kWatchSeconds
 
  private:

@@ -20,6 +20,7 @@ class ManagerChannel;
 namespace activa::manager {
 
 class BehaviorStore;
+class CalibrationSession;
 class Debugger;
 class FrameTap;
 class GamePanel;
@@ -33,6 +34,7 @@ struct ServerParts {
   ManagerChannel* channel = nullptr;
   BehaviorStore* behaviors = nullptr;
   FrameTap* frames = nullptr;
+  CalibrationSession* calibration = nullptr;  // colour calibration (with cameras)
   SimPanel* sim = nullptr;  // sim backend only
   GamePanel* game = nullptr;  // only where the engine has a GameController link
   Debugger* debugger = nullptr;  // breakpoints, pause and step (docs/manager-api.md)

@@ -10,7 +10,9 @@
 #include "engine/language/behavior_library.hpp"
 #include "platform/paths.hpp"
 #include "platform/sim/simulator.hpp"
+#include "primitives/calibration_swap.hpp"
 #include "primitives/motion_library.hpp"
+#include "tools/manager/calibration_session.hpp"
 #include "tools/manager/behavior_store.hpp"
 #include "tools/manager/debugger.hpp"
 #include "tools/manager/frame_tap.hpp"
@@ -49,6 +51,7 @@ ManagerSession::~ManagerSession() {
   if (observing_) host_.engine.provide<perception::PerceptionObserver>(nullptr);
   if (events_ == &own_events_) host_.engine.provide<BehaviorEvents>(nullptr);
   if (own_motions_) host_.engine.provide<primitives::MotionLibrary>(nullptr);
+  if (own_swap_) host_.engine.provide<perception::CalibrationSwap>(nullptr);
   if (joints_) joints_->restore();  // no joint left limp
   if (events_ && events_ != &own_events_) *events_ = previous_;
   // The Manager leaves nothing behind: its holds (whose on_stop hooks still have their robot
@@ -135,6 +138,14 @@ bool ManagerSession::start(std::string& error, std::string& note) {
       host_.engine.provide(&frames_->observer());
       observing_ = true;
     }
+    // Colour calibration: Apply reaches Perception through the host's swap, or the Manager's own.
+    auto* swap = host_.engine.services().find<perception::CalibrationSwap>();
+    if (!swap) {
+      own_swap_ = std::make_unique<perception::CalibrationSwap>();
+      swap = own_swap_.get();
+      host_.engine.provide(swap);
+    }
+    calibration_ = std::make_unique<CalibrationSession>(options_.calibration_dir, swap);
   }
   if (host_.simulator) sim_ = std::make_unique<SimPanel>(*host_.simulator, options_.speed);
   // The game, wherever the host gave the engine a GameController link (and, in a simulated game,
@@ -151,6 +162,7 @@ bool ManagerSession::start(std::string& error, std::string& note) {
   parts.channel = &channel_;
   parts.behaviors = store_.get();
   parts.frames = frames_.get();
+  parts.calibration = calibration_.get();
   parts.sim = sim_.get();
   parts.game = game_.get();
   parts.debugger = debugger_.get();

@@ -34,10 +34,14 @@ class Simulator;
 namespace activa::primitives {
 class MotionLibrary;
 }
+namespace activa::perception {
+class CalibrationSwap;
+}
 
 namespace activa::manager {
 
 class BehaviorStore;
+class CalibrationSession;
 class Debugger;
 class FrameTap;
 class GamePanel;
@@ -53,6 +57,7 @@ struct ManagerOptions {
   double speed = 0;           // simulator pace at the start, times real time; 0: as fast as it goes
   double heartbeat_s = 5;     // breakpoints and a pause are released when no client was heard for this long
   ServerOptions server;       // limits and time-outs (listen and token are taken from above)
+  std::string calibration_dir;  // where the colour calibration session saves; empty: no saving
 };
 
 // The host's parts, on the control loop's thread. Everything but the engine is optional.
@@ -95,6 +100,7 @@ class ManagerSession {
 
   ManagerChannel& channel() { return channel_; }
   FrameTap* frames() { return frames_.get(); }
+  CalibrationSession* calibration() { return calibration_.get(); }
   SimPanel* sim() { return sim_.get(); }
   GamePanel* game() { return game_.get(); }
   MovementStore* movements() { return movements_.get(); }
@@ -107,6 +113,8 @@ class ManagerSession {
   ManagerChannel channel_;
   std::unique_ptr<BehaviorStore> store_;
   std::unique_ptr<FrameTap> frames_;
+  std::unique_ptr<perception::CalibrationSwap> own_swap_;  // provided if the host has none
+  std::unique_ptr<CalibrationSession> calibration_;
   std::unique_ptr<SimPanel> sim_;
   std::unique_ptr<GamePanel> game_;
   std::unique_ptr<Debugger> debugger_;
