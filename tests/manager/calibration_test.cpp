@@ -70,7 +70,7 @@ TEST(CalibrationSession, StrokesGrowNegativesUndoAndRedo) {
   EXPECT_EQ(at(s, arm()), ColourClass::Orange);  // within the ball's radius: it looks orange
 
   // The arm, as a negative: its colour stays unclassified, the ball's stays orange.
-  ASSERT_TRUE(s.stroke(name, ColourClass::None, {62, 17, 5, 0}));
+  ASSERT_TRUE(s.stroke(name, ColourClass::None, {62, 17, 1, 10}));  // grown over the whole arm
   EXPECT_EQ(at(s, arm()), ColourClass::None);
   EXPECT_EQ(at(s, synth::orange()), ColourClass::Orange);
   ASSERT_TRUE(s.stroke(name, ColourClass::Green, {5, 5, 3, 0}));
@@ -138,7 +138,7 @@ TEST(CalibrationSession, SaveIsRegeneratedExactlyByActivaCalibrate) {
   EXPECT_EQ(perception::format_calibration_file(*rep.value), text.str());
   // ... and the table the session showed is the one the file makes.
   perception::ColourTable from_file, shown;
-  from_file.build(*rep.value);
+  from_file.build(rep->calibration);
   shown.build(s.calibration());
   EXPECT_TRUE(std::equal(shown.data(), shown.data() + perception::ColourTable::kCells, from_file.data()));
   EXPECT_EQ(rep->calibration.detector.step_y, 1);
@@ -156,9 +156,9 @@ TEST(CalibrationSession, AnnotatedBrushOutsideTheFrameIsLocated) {
   const auto r = perception::calibrate_from_annotations(path, "");
   ASSERT_FALSE(r);
   const std::string t = r.message();
-  EXPECT_NE(t.find("a.yaml:3:51: error: brush centre (90, 3) is outside the 80x60 frame"), std::string::npos) << t;
-  EXPECT_NE(t.find("a.yaml:4:64: error: grow must be in [0, 64]"), std::string::npos) << t;
-  EXPECT_NE(t.find("a.yaml:5:64: error: 'grow' belongs to a 'brush' region"), std::string::npos) << t;
+  EXPECT_NE(t.find("a.yaml:3:43: error: brush centre (90, 3) is outside the 80x60 frame"), std::string::npos) << t;
+  EXPECT_NE(t.find("a.yaml:4:60: error: grow must be in [0, 64]"), std::string::npos) << t;
+  EXPECT_NE(t.find("a.yaml:5:61: error: 'grow' belongs to a 'brush' region"), std::string::npos) << t;
 }
 
 TEST(CalibrationSwap, ApplyHandsTheSessionsTableOverAndABadFileChangesNothing) {
@@ -245,6 +245,8 @@ TEST(ManagerCalibration, ApplySwapsTheTableBetweenTwoFramesOverHttp) {
   const manager::Answer st = c.post("/api/v1/calibration/strokes", R"({"frame": ")" + name + R"(", "class": "orange", "x": 160, "y": 150, "radius": 3, "grow": 24})");
   ASSERT_EQ(st.status, 200) << st.body;
   EXPECT_GT(st.json()["pixels"].get<int>(), 500);
+  // The carpet too: the ball is looked for under its horizon.
+  ASSERT_EQ(c.post("/api/v1/calibration/strokes", R"({"frame": ")" + name + R"(", "class": "green", "x": 40, "y": 40, "radius": 5, "grow": 12})").status, 200);
   const manager::Answer preview = c.get("/api/v1/calibration/frames/" + name + ".png");
   ASSERT_EQ(preview.status, 200);
   EXPECT_FALSE(cv::imdecode(std::vector<unsigned char>(preview.body.begin(), preview.body.end()), cv::IMREAD_COLOR).empty());
