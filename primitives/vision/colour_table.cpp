@@ -8,30 +8,53 @@ namespace {
 
 constexpr std::uint32_t kBoxScore = std::numeric_limits<std::uint32_t>::max() / 2;
 
-// In-place box sum of radius r along one axis of the 64^3 grid. Viewing the grid as
-// [outer][64][stride], the prefix sums run along the middle index for `stride` lines at once,
-// so every pass reads memory contiguously (the y axis has stride 4096).
-void box_sum_axis(std::uint32_t* s, int stride, int r, std::vector<std::uint32_t>& prefix) {
+// The cells a class can touch: the bounding box (in cells, inclusive) of its samples' and
+// boxes' cells. Everything outside it stays zero, so the box sums and the passes below run on it
+// alone -- a class's colours fill a small corner of YUV space, which keeps a build within a few
+// milliseconds however many classes there are.
+struct Extent {
+  int lo[3] = {ColourTable::kSide, ColourTable::kSide, ColourTable::kSide};
+  int hi[3] = {-1, -1, -1};
+  bool empty() const { return hi[0] < lo[0]; }
+  void add(int y, int u, int v) {
+    const int c[3] = {y, u, v};
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
+  }
+};
+
+constexpr int kStride[3] = {ColourTable::kSide * ColourTable::kSide, ColourTable::kSide, 1};
+
+// In-place box sum of radius r along `axis` inside extent `e` (the values are zero outside it);
+// afterwards the extent grows by r along that axis (clipped to the grid).
+void box_sum_axis(std::uint32_t* s, int axis, int r, Extent& e) {
   constexpr int n = ColourTable::kSide;
-  const int outer = ColourTable::kCells / (n * stride);
-  prefix.resize(static_cast<std::size_t>(n + 1) * stride);
-  std::uint32_t* P = prefix.data();
-  for (int o = 0; o < outer; ++o) {
-    std::uint32_t* base = s + static_cast<std::size_t>(o) * n * stride;
-    std::fill(P, P + stride, 0u);
-    for (int i = 0; i < n; ++i) {
-      const std::uint32_t* src = base + i * stride;
-      const std::uint32_t* prev = P + i * stride;
-      std::uint32_t* next = P + (i + 1) * stride;
-      for (int k = 0; k < stride; ++k) next[k] = prev[k] + src[k];
-    }
-    for (int i = 0; i < n; ++i) {
-      const std::uint32_t* hi = P + (std::min(i + r, n - 1) + 1) * stride;
-      const std::uint32_t* lo = P + std::max(i - r, 0) * stride;
-      std::uint32_t* dst = base + i * stride;
-      for (int k = 0; k < stride; ++k) dst[k] = hi[k] - lo[k];
+  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+  const int lo = e.lo[axis], hi = e.hi[axis];
+  const int out_lo = std::max(0, lo - r), out_hi = std::min(n - 1, hi + r);
+  std::uint32_t prefix[n + 1];
+  for (int i = e.lo[a1]; i <= e.hi[a1]; ++i) {
+    for (int j = e.lo[a2]; j <= e.hi[a2]; ++j) {
+      std::uint32_t* line = s + i * kStride[a1] + j * kStride[a2];
+      const int st = kStride[axis];
+      prefix[lo] = 0;
+      for (int k = lo; k <= hi; ++k) prefix[k + 1] = prefix[k] + line[k * st];
+      for (int k = out_lo; k <= out_hi; ++k) {
+        const int a = std::max(k - r, lo), b = std::min(k + r, hi);
+        line[k * st] = b < a ? 0u : prefix[b + 1] - prefix[a];
+      }
     }
   }
+  e.lo[axis] = out_lo;
+  e.hi[axis] = out_hi;
+}
+
+template <class F>
+void each_cell(const Extent& e, F&& f) {
+  for (int y = e.lo[0]; y <= e.hi[0]; ++y)
+    for (int u = e.lo[1]; u <= e.hi[1]; ++u) {
+      const int row = y * kStride[0] + u * kStride[1];
+      for (int v = e.lo[2]; v <= e.hi[2]; ++v) f(row + v);
+    }
 }
 
 }  // namespace
@@ -40,56 +63,55 @@ ColourTable::ColourTable() : table_(kCells, 0) {}
 
 ColourTableStats ColourTable::build(const ColourCalibration& cal) {
   score_.assign(static_cast<std::size_t>(kColourClassCount) * kCells, 0);
+  Extent ext[kColourClassCount];
   for (int c = 0; c < kColourClassCount; ++c) {  // None (0) too: samples that must stay unclassified
     const ClassCalibration& cc = cal.classes[c];
     std::uint32_t* s = score_.data() + static_cast<std::size_t>(c) * kCells;
+    Extent& e = ext[c];
     if (!cc.samples.empty()) {
       for (const ColourSample& smp : cc.samples) {
         std::uint32_t& v = s[cell(smp.yuv.y, smp.yuv.u, smp.yuv.v)];
         v = std::min<std::uint64_t>(std::uint64_t{v} + smp.count, kBoxScore / 1024);
+        e.add(smp.yuv.y >> kShift, smp.yuv.u >> kShift, smp.yuv.v >> kShift);
       }
-      if (cc.min_count > 1) {
-        for (int i = 0; i < kCells; ++i)
-          if (s[i] < cc.min_count) s[i] = 0;
-      }
+      if (cc.min_count > 1) each_cell(e, [&](int i) { if (s[i] < cc.min_count) s[i] = 0; });
       // Radius in YUV units to cells: a sample claims its neighbours within radius/4 cells.
       const int r = (cc.radius + (1 << kShift) / 2) >> kShift;
-      if (r > 0) {
-        box_sum_axis(s, kSide * kSide, r, line_);
-        box_sum_axis(s, kSide, r, line_);
-        box_sum_axis(s, 1, r, line_);
-      }
+      if (r > 0)
+        for (int axis = 0; axis < 3; ++axis) box_sum_axis(s, axis, r, e);
     }
     for (const YuvBox& b : cc.boxes) {
       // A cell is claimed when any of its values lies in the box, so narrow boxes still count.
       for (int y = b.lo[0] >> kShift; y <= b.hi[0] >> kShift; ++y)
         for (int u = b.lo[1] >> kShift; u <= b.hi[1] >> kShift; ++u)
-          for (int v = b.lo[2] >> kShift; v <= b.hi[2] >> kShift; ++v)
-            s[(y << (2 * kBits)) | (u << kBits) | v] = kBoxScore;
+          for (int v = b.lo[2] >> kShift; v <= b.hi[2] >> kShift; ++v) s[(y << (2 * kBits)) | (u << kBits) | v] = kBoxScore;
+      if (b.lo[0] <= b.hi[0] && b.lo[1] <= b.hi[1] && b.lo[2] <= b.hi[2]) {
+        e.add(b.lo[0] >> kShift, b.lo[1] >> kShift, b.lo[2] >> kShift);
+        e.add(b.hi[0] >> kShift, b.hi[1] >> kShift, b.hi[2] >> kShift);
+      }
     }
   }
   ColourTableStats st;
-  // Class-major passes keep the reads contiguous: best score and owner per cell, then claims.
+  // Best score and owner per cell, then claims; each class only over its extent (zero elsewhere).
   best_.assign(kCells, 0);
   std::fill(table_.begin(), table_.end(), std::uint8_t{0});
-  for (int c = 0; c < kColourClassCount; ++c) {
-    const std::uint32_t* s = score_.data() + static_cast<std::size_t>(c) * kCells;
-    for (int i = 0; i < kCells; ++i) {
-      if (s[i] > best_[i]) best_[i] = s[i], table_[i] = static_cast<std::uint8_t>(c);  // ties: earlier class
-    }
-  }
   claims_.assign(kCells, 0);
   for (int c = 0; c < kColourClassCount; ++c) {
+    if (ext[c].empty()) continue;
     const std::uint32_t* s = score_.data() + static_cast<std::size_t>(c) * kCells;
-    for (int i = 0; i < kCells; ++i) claims_[i] = static_cast<std::uint8_t>(claims_[i] + (s[i] != 0));
+    each_cell(ext[c], [&](int i) {
+      if (s[i] > best_[i]) best_[i] = s[i], table_[i] = static_cast<std::uint8_t>(c);  // ties: earlier class
+      claims_[i] = static_cast<std::uint8_t>(claims_[i] + (s[i] != 0));
+    });
   }
   for (int i = 0; i < kCells; ++i) {
     if (table_[i]) ++st.cells[table_[i]];
     if (claims_[i] > 1) ++st.contested_total;
   }
   for (int c = 0; c < kColourClassCount; ++c) {
+    if (ext[c].empty()) continue;
     const std::uint32_t* s = score_.data() + static_cast<std::size_t>(c) * kCells;
-    for (int i = 0; i < kCells; ++i) st.contested[c] += (claims_[i] > 1) & (s[i] != 0);
+    each_cell(ext[c], [&](int i) { st.contested[c] += (claims_[i] > 1) & (s[i] != 0); });
   }
   return st;
 }
