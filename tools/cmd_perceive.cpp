@@ -9,8 +9,11 @@
 //
 // A bad frame (missing, truncated, wrongly sized, undecodable) prints "file: message" on stderr
 // and a JSON line with "error"; the other frames are still processed; the exit code is 1.
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <thread>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -23,6 +26,9 @@
 #include "primitives/vision/detections_json.hpp"
 #include "primitives/vision/vision.hpp"
 #include "tools/command.hpp"
+#include "tools/manager/access.hpp"
+#include "tools/manager/frame_tap.hpp"
+#include "tools/manager/manager_session.hpp"
 #include "tools/runner/replay_run.hpp"
 
 namespace {
@@ -38,6 +44,10 @@ struct PerceiveArgs {
   std::string annotate;
   double head_yaw_deg = 0, head_pitch_deg = 0;
   std::vector<std::string> frames;
+  std::string manager;  // with it: the frames loop at --fps under the Manager, until killed
+  std::string manager_token_file;
+  std::string calibration_dir = "out/calibration";
+  double fps = 5;
 };
 
 bool fail(const std::string& message) {
@@ -60,6 +70,53 @@ bool parse_size(const std::string& s, int& w, int& h) {
     return fail("--size: error: expected WxH with an even width, such as 640x240, got '" + s + "'");
   }
   return true;
+}
+
+// The replay under the Manager (the camera page and colour calibration on logged frames): the
+// frames go round at `fps` (wall clock) until the process is stopped; the Manager's engine
+// pause and step hold it on a frame and step frame by frame.
+void run_managed(const PerceiveArgs& a, tools::ReplayRun& replay) {
+  std::string error;
+  const auto at = manager::parse_listen_address(a.manager, error);
+  if (!at || at->off) {
+    fail("--manager: error: " + (at ? std::string("expected ADDR:PORT") : error));
+    return;
+  }
+  manager::ManagerOptions m;
+  m.listen = *at;
+  m.token_file = a.manager_token_file;
+  m.calibration_dir = a.calibration_dir;
+  std::string note;
+  manager::ManagerSession* session = replay.host().serve_manager(m, nullptr, "replay", error, note);
+  if (!session) {
+    fail(error);
+    return;
+  }
+  // The replay watches Perception's frames itself; the camera view hears them from it.
+  manager::FrameTap* tap = session->frames();
+  replay.on_frame([tap](const platform::Frame& f, const perception::Vision& v) {
+    if (tap && tap->observer().on_frame) tap->observer().on_frame(f, v);
+  });
+  if (!note.empty()) std::cout << note << "\n";
+  std::cout << "manager: " << session->url_with_token() << "\n" << std::flush;
+  const auto period = std::chrono::duration<double>(1.0 / std::clamp(a.fps, 0.1, 100.0));
+  auto next = std::chrono::steady_clock::now();
+  for (;;) {
+    if (!session->may_step()) {
+      session->idle();
+      next = std::chrono::steady_clock::now();
+      continue;
+    }
+    if (replay.next() == tools::ReplayRun::Outcome::EngineError) {
+      for (const auto& e : replay.errors()) fail(e);
+      return;
+    }
+    next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+    while (std::chrono::steady_clock::now() < next) {  // paced, still answering the Manager
+      session->boundary();
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
 }
 
 void run_perceive(const PerceiveArgs& a) {
@@ -92,10 +149,15 @@ void run_perceive(const PerceiveArgs& a) {
   opts.calibration = a.calibration;
   opts.stimulus = a.stimulus;
   std::optional<tools::ReplayRun> replay;
+  if (!a.manager.empty()) opts.frames.loop = opts.frames.cache = true;
   try {
     replay.emplace(opts);
   } catch (const std::exception& e) {
     fail(e.what());
+    return;
+  }
+  if (!a.manager.empty()) {
+    run_managed(a, *replay);
     return;
   }
   replay->on_frame([&](const platform::Frame& f, const perception::Vision& v) {
@@ -144,6 +206,11 @@ const tools::CommandRegistrar reg([](CLI::App& app) {
   sub->add_option("--head-yaw", a->head_yaw_deg, "head yaw when the frames were taken, degrees (default 0)");
   sub->add_option("--head-pitch", a->head_pitch_deg, "head pitch, degrees, down positive (default 0)");
   sub->add_option("--annotate", a->annotate, "write a PNG a frame here: image, classes, horizon, blobs, detections");
+  sub->add_option("--manager", a->manager,
+                  "serve the Manager on ADDR:PORT (port 0: any free one) and loop the frames at --fps until stopped");
+  sub->add_option("--manager-token-file", a->manager_token_file, "read the Manager's token from this file (default: a random one)");
+  sub->add_option("--fps", a->fps, "frames a second under the Manager (default 5)");
+  sub->add_option("--calibration-dir", a->calibration_dir, "where the Manager's colour calibration saves (default out/calibration)");
   sub->add_option("frames", a->frames, "frame files, delivered in this order")->required();
   sub->callback([a] { run_perceive(*a); });
 });

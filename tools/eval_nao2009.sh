@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Issue 7's figures on the nao-2009 frames, from `build/activa perceive` itself (the Perception
 # component through an Engine on the replay backend), calibrated from the dev split only:
-#   tools/eval_nao2009.sh [dev|eval|all]      (default: all; run from the repository root)
+#   [CALIBRATION=FILE] tools/eval_nao2009.sh [dev|eval|all]   (default: all; run from the repository root)
 # dev: recall on frames with at least half the ball in view (labels-dev.tsv), balls on ball-free
 # frames (red arms/feet), centre error against the labels in the 640-wide grid, whole blue goals
 # with both posts. eval: the same against INDEX.tsv only (it has no labels, so no centre error);
@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 data=../shared/datasets/nao-2009
 bin=build/activa
-cal=primitives/vision/calibration/nao2009_lab.yaml
+cal=${CALIBRATION:-primitives/vision/calibration/nao2009_lab.yaml}  # CALIBRATION=FILE: score another one
 [[ -f $data/INDEX.tsv ]] || { echo "$data: no such dataset (it stays in the shared folder)" >&2; exit 1; }
 [[ -x $bin ]] || { echo "$bin: not built (cmake --build build --target activa)" >&2; exit 1; }
 
