@@ -13,6 +13,7 @@ const loaders = {
   field: async (app) => new (await import('./pages/field.js')).FieldPage(app),
   game: async (app) => new (await import('./pages/game.js')).GamePage(app),
   movement: async (app) => new (await import('./pages/movement.js')).MovementPage(app),
+  camera: async (app) => new (await import('./pages/camera.js')).CameraPage(app),
 };
 
 class App {
