@@ -17,7 +17,9 @@ namespace fs = std::filesystem;
 class Calibrate : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = fs::path(::testing::TempDir()) / "activa_calibrate_test";
+    // A folder per test: ctest runs the tests of this suite in parallel processes.
+    dir = fs::path(::testing::TempDir()) /
+          (std::string("activa_calibrate_test_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir);
     testing::SyntheticImage img(64, 48, testing::green());
     img.rect(10, 10, 19, 19, testing::orange());
@@ -25,6 +27,10 @@ class Calibrate : public ::testing::Test {
     std::ofstream(dir / "f.yuyv", std::ios::binary)
         .write(reinterpret_cast<const char*>(img.yuyv.data()), static_cast<std::streamsize>(img.yuyv.size()));
     std::ofstream(dir / "short.yuyv", std::ios::binary) << "abc";
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
   }
   std::string write(const std::string& text) {
     const auto p = dir / "a.yaml";
