@@ -73,6 +73,7 @@ test('a calibration session on the replayed nao-2009 dev frames finds the ball a
     });
     await page.goto(`${url}?token=${TOKEN}#camera`);
     await expect(page.locator('[data-role=live]')).toHaveAttribute('data-seq', /\d+/);
+    await expect(page.locator('[data-role=seen]')).toContainText('sky-blue goal');
     await page.locator('[data-role=settings]').evaluate((t) => { t.closest('details').open = true; });
     await page.locator('[data-role=settings]').fill(SETTINGS);
     await page.locator('[data-role=use-settings]').click();
@@ -148,6 +149,7 @@ test('a calibration session on the replayed nao-2009 dev frames finds the ball a
     await page.locator('[data-role=apply]').click();
     await page.locator('[data-role=freeze]').click();  // runs again
     await expect(page.locator('[data-role=calibration-status]')).toContainText('applied 1/1');
+    await expect(page.locator('[data-role=seen]')).toContainText('ball: at');  // the running Perception, with the new table
   } finally {
     proc.kill('SIGTERM');
     if (!process.env.ACTIVA_KEEP) rmSync(dir, { recursive: true, force: true });

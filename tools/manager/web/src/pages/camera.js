@@ -33,6 +33,7 @@ export class CameraPage {
     this.seq = h('span.summary', { dataset: { role: 'seq' } }, '–');
     this.live = h('img.camera-image', { dataset: { role: 'live' }, alt: 'the camera image' });
     this.liveNote = h('p.hint', 'With the overlay: the image over its colour classes, the horizon, blobs and detections.');
+    this.seen = h('p.summary', { dataset: { role: 'seen' } }, '–');
 
     this.cls = h('select', { dataset: { role: 'class' } }, CLASSES.map((c) => h('option', { value: c }, c)));
     this.radius = h('input', { type: 'range', min: 0, max: 64, value: 4, dataset: { role: 'radius' },
@@ -52,7 +53,7 @@ export class CameraPage {
       h('div.toolbar', h('label', 'camera ', this.camera), h('label', this.overlay, ' overlay'), this.freezeBtn, this.stepBtn,
         h('span', 'frame ', this.seq),
         h('button.primary', { dataset: { role: 'take' }, onclick: () => this.take() }, 'Take frame')),
-      this.live, this.liveNote,
+      this.live, this.seen, this.liveNote,
       h('h2', 'colour calibration'),
       h('div.toolbar', h('label', 'class ', this.cls), h('label', 'brush ', this.radius, ' ', this.radiusText, ' px'),
         h('label', 'grow ', this.grow, ' YUV'),
@@ -80,6 +81,20 @@ export class CameraPage {
   hide() {
     this.shown = false;
     clearInterval(this.beat);
+  }
+
+  // What Perception makes of the image, from its outputs in the live snapshot.
+  update(s) {
+    const c = s.components && s.components.find((x) => x.name === 'Perception');
+    if (!c) return;
+    const o = {};
+    for (const out of c.outputs) o[out.name] = out.value;
+    const ball = !o.ball_visible ? 'ball: not seen'
+      : `ball: at (${fmt(o.ball_x)}, ${fmt(o.ball_y)}) in the image` +
+        (o.ball_ground_valid ? `, ${fmt(o.ball_distance)} m away at ${fmt(o.ball_bearing_deg, 0)}°` : '');
+    const goal = (k, name) => `${name}: ${o[`${k}_visible`] ? `at x ${fmt(o[`${k}_x`])}` : 'not seen'}`;
+    setText(this.seen, `${c.active ? '' : 'Perception is not active · '}${ball} · ${goal('blue_goal', 'sky-blue goal')} · ` +
+      `${goal('yellow_goal', 'yellow goal')}${o.pose_valid ? ` · pose from the goal (${fmt(o.pose_x)}, ${fmt(o.pose_y)}) m` : ''}`);
   }
 
   // The PNG at `path` as an object URL (an <img> cannot send the token header).
