@@ -29,7 +29,8 @@ void draw_detection(cv::Mat& m, const Detection& d, const cv::Scalar& colour, in
 
 // The camera image on top and, with what perception made of it, the class image below, the
 // horizon, blobs and detections drawn on both.
-cv::Mat render(const YuyvView& frame, const ClassImage* classes, std::span<const Blob> blobs, const Detections* det) {
+cv::Mat render(const YuyvView& frame, const ClassImage* classes, std::span<const Blob> blobs, const Detections* det,
+               unsigned layers = kAllLayers) {
   const int w = frame.width, h = frame.height;
   cv::Mat out(det ? 2 * h : h, w, CV_8UC3);
   for (int y = 0; y < h; ++y)
@@ -40,23 +41,26 @@ cv::Mat render(const YuyvView& frame, const ClassImage* classes, std::span<const
   if (!det) return out;
   const ClassImage& ci = *classes;
   out(cv::Rect(0, h, w, h)).setTo(cv::Scalar(0, 0, 0));
-  if (ci.width > 0 && ci.image_width == w && ci.image_height == h) {
+  if (!(layers & kLayerClasses)) out(cv::Rect(0, 0, w, h)).copyTo(out(cv::Rect(0, h, w, h)));
+  if ((layers & kLayerClasses) && ci.width > 0 && ci.image_width == w && ci.image_height == h) {
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         const int cx = std::min(x / ci.step_x, ci.width - 1), cy = std::min(y / ci.step_y, ci.height - 1);
         const cv::Scalar s = bgr_of(ci.at(cx, cy));
         out.at<cv::Vec3b>(h + y, x) = {static_cast<uchar>(s[0]), static_cast<uchar>(s[1]), static_cast<uchar>(s[2])};
       }
-    for (const Blob& b : blobs) cv::rectangle(out, {b.x0, h + b.y0}, {b.x1, h + b.y1}, {128, 0, 128}, 1);
   }
+  if ((layers & kLayerBlobs) && ci.width > 0 && ci.image_width == w && ci.image_height == h)
+    for (const Blob& b : blobs) cv::rectangle(out, {b.x0, h + b.y0}, {b.x1, h + b.y1}, {128, 0, 128}, 1);
   const Detections& d = *det;
   for (int off : {0, h}) {
-    if (d.horizon.valid) {
+    if ((layers & kLayerHorizon) && d.horizon.valid) {
       for (std::size_t i = 0; i + 1 < d.horizon.hull.size(); ++i)
         cv::line(out, {static_cast<int>(d.horizon.hull[i].x), static_cast<int>(d.horizon.hull[i].y) + off},
                  {static_cast<int>(d.horizon.hull[i + 1].x), static_cast<int>(d.horizon.hull[i + 1].y) + off},
                  {0, 0, 255}, 1);
     }
+    if (!(layers & kLayerDetections)) continue;
     for (int i = 0; i < d.ball_count; ++i) draw_detection(out, d.balls[i], {0, 0, 255}, off);  // every ball, not only the best
     if (d.ball_count == 0) draw_detection(out, d.ball, {0, 0, 255}, off);
     draw_detection(out, d.yellow_goal, {0, 255, 255}, off);
@@ -87,10 +91,10 @@ void Overlay::copy_from(const Vision& vision) {
   detections = vision.detections();
 }
 
-std::vector<std::uint8_t> annotation_png(const YuyvView& frame, const Overlay* overlay) {
+std::vector<std::uint8_t> annotation_png(const YuyvView& frame, const Overlay* overlay, unsigned layers) {
   std::vector<std::uint8_t> png;
   if (!frame.check(frame.bytes()).empty()) return png;
-  const cv::Mat out = overlay ? render(frame, &overlay->classes, overlay->blobs, &overlay->detections)
+  const cv::Mat out = overlay ? render(frame, &overlay->classes, overlay->blobs, &overlay->detections, layers)
                               : render(frame, nullptr, {}, nullptr);
   try {
     cv::imencode(".png", out, png);

@@ -24,8 +24,13 @@ struct Overlay {
   void copy_from(const Vision& vision);
 };
 
+// What of the overlay is drawn (the Manager's camera page toggles them): the class image below
+// the camera image (otherwise the camera image again), the blobs' boxes, the horizon, and the
+// ball and goal detections.
+enum OverlayLayer : unsigned { kLayerClasses = 1, kLayerBlobs = 2, kLayerHorizon = 4, kLayerDetections = 8, kAllLayers = 15 };
+
 // The same picture as PNG bytes; without an overlay, the camera image alone. Empty if the
 // frame cannot be drawn.
-std::vector<std::uint8_t> annotation_png(const YuyvView& frame, const Overlay* overlay);
+std::vector<std::uint8_t> annotation_png(const YuyvView& frame, const Overlay* overlay, unsigned layers = kAllLayers);
 
 }  // namespace activa::perception

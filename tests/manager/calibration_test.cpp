@@ -228,6 +228,12 @@ TEST(ManagerCalibration, ApplySwapsTheTableBetweenTwoFramesOverHttp) {
   const manager::Answer grabbed = r.while_replaying([&] { return r.client().post("/api/v1/calibration/frames", R"({"camera": "top"})"); });
   ASSERT_EQ(grabbed.status, 200) << grabbed.body;
   const std::string name = grabbed.json()["name"];
+  // The camera view's layers: a list of them, or a refusal naming the bad one.
+  const manager::Answer layers = r.while_replaying([&] { return r.client().get("/api/v1/cameras/top.png?overlay=horizon,detections"); });
+  EXPECT_EQ(layers.status, 200) << layers.body;
+  const manager::Answer bogus = r.client().get("/api/v1/cameras/top.png?overlay=horizon,sky");
+  EXPECT_EQ(bogus.status, 400);
+  EXPECT_NE(bogus.body.find("'sky'"), std::string::npos) << bogus.body;
 
   // Hostile input: each refused with why, nothing changes.
   const auto c = r.client();

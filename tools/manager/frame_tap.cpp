@@ -59,7 +59,8 @@ std::vector<FrameTap::Info> FrameTap::cameras() const {
   return out;
 }
 
-std::optional<std::vector<std::uint8_t>> FrameTap::png(platform::CameraId camera, bool overlay, int wait_ms, Info* info) {
+std::optional<std::vector<std::uint8_t>> FrameTap::png(platform::CameraId camera, bool overlay, int wait_ms, Info* info,
+                                                      unsigned layers) {
   want();
   const double asked = steady_seconds();
   Slot copy;
@@ -75,7 +76,7 @@ std::optional<std::vector<std::uint8_t>> FrameTap::png(platform::CameraId camera
   }
   if (info) *info = {camera, copy.frame.seq, copy.frame.stamp, copy.frame.width, copy.frame.height, copy.has_overlay};
   const perception::YuyvView view = perception::view_of(copy.frame);
-  auto bytes = perception::annotation_png(view, overlay && copy.has_overlay ? &copy.overlay : nullptr);
+  auto bytes = perception::annotation_png(view, overlay && copy.has_overlay ? &copy.overlay : nullptr, layers);
   if (bytes.empty()) return std::nullopt;
   return bytes;
 }

@@ -41,7 +41,9 @@ class FrameTap {
   std::vector<Info> cameras() const;
   // PNG of the newest frame of `camera` (with the overlay if asked and available). Waits up to
   // `wait_ms` for a first frame (or for one newer than a stale one) while the loop copies.
-  std::optional<std::vector<std::uint8_t>> png(platform::CameraId camera, bool overlay, int wait_ms, Info* info = nullptr);
+  // `layers`: what of the overlay is drawn (perception::OverlayLayer bits).
+  std::optional<std::vector<std::uint8_t>> png(platform::CameraId camera, bool overlay, int wait_ms, Info* info = nullptr,
+                                               unsigned layers = perception::kAllLayers);
   // A copy of the newest frame of `camera` itself (the calibration session draws on it); waits
   // as png() does.
   std::optional<platform::Frame> frame(platform::CameraId camera, int wait_ms);

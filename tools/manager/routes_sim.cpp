@@ -1,4 +1,6 @@
 // Simulator controls (sim backend only) and camera frames.
+#include <algorithm>
+
 #include "tools/manager/frame_tap.hpp"
 #include "tools/manager/server_internal.hpp"
 #include "tools/manager/sim_panel.hpp"
@@ -133,9 +135,25 @@ void ManagerServer::Impl::camera_routes() {
   http.Get(R"(/api/v1/cameras/(top|bottom)(\.png)?)", [this](const Request& req, Response& res) {
     if (!parts.frames) return fail(res, 404, "this process has no cameras");
     const auto cam = req.matches[1] == "top" ? platform::CameraId::Top : platform::CameraId::Bottom;
-    const bool overlay = req.has_param("overlay") && req.get_param_value("overlay") != "0";
+    // overlay=1: all of it; overlay=classes,blobs,horizon,detections: those layers.
+    const std::string want = req.has_param("overlay") ? req.get_param_value("overlay") : "0";
+    const bool overlay = want != "0" && !want.empty();
+    unsigned layers = perception::kAllLayers;
+    if (overlay && want != "1") {
+      layers = 0;
+      for (std::size_t at = 0; at <= want.size();) {
+        const std::size_t end = std::min(want.find(',', at), want.size());
+        const std::string layer = want.substr(at, end - at);
+        if (layer == "classes") layers |= perception::kLayerClasses;
+        else if (layer == "blobs") layers |= perception::kLayerBlobs;
+        else if (layer == "horizon") layers |= perception::kLayerHorizon;
+        else if (layer == "detections") layers |= perception::kLayerDetections;
+        else return fail(res, 400, "overlay is 1, 0 or a list of classes, blobs, horizon, detections; got '" + layer + "'");
+        at = end + 1;
+      }
+    }
     FrameTap::Info info{};
-    const auto png = parts.frames->png(cam, overlay, options.frame_wait_ms, &info);
+    const auto png = parts.frames->png(cam, overlay, options.frame_wait_ms, &info, layers);
     if (!png)
       return fail(res, 503, std::string("no frame from the ") + std::string(req.matches[1]) +
                                 " camera yet (one camera delivers at a time: the one Perception selects); try again");

@@ -27,12 +27,13 @@ export class CameraPage {
     app.previewMs = this.previewMs;
 
     this.camera = h('select', { dataset: { role: 'camera' } }, ['top', 'bottom'].map((c) => h('option', { value: c }, c)));
-    this.overlay = h('input', { type: 'checkbox', checked: true, dataset: { role: 'overlay' } });
+    this.layers = ['classes', 'blobs', 'horizon', 'detections'].map((k) =>
+      [k, h('input', { type: 'checkbox', checked: true, dataset: { role: `overlay-${k}` } })]);
     this.freezeBtn = h('button', { dataset: { role: 'freeze' }, onclick: () => this.freeze(!this.frozen) }, 'Freeze');
     this.stepBtn = h('button', { dataset: { role: 'step' }, disabled: true, onclick: () => press('/engine/step') }, 'Step');
     this.seq = h('span.summary', { dataset: { role: 'seq' } }, '–');
     this.live = h('img.camera-image', { dataset: { role: 'live' }, alt: 'the camera image' });
-    this.liveNote = h('p.hint', 'With the overlay: the image over its colour classes, the horizon, blobs and detections.');
+    this.liveNote = h('p.hint', 'With an overlay: the image over its colour classes (or over itself), with the horizon, blobs and detections as ticked.');
     this.seen = h('p.summary', { dataset: { role: 'seen' } }, '–');
 
     this.cls = h('select', { dataset: { role: 'class' } }, CLASSES.map((c) => h('option', { value: c }, c)));
@@ -50,7 +51,7 @@ export class CameraPage {
     this.result = h('pre.calibration-result', { dataset: { role: 'calibration-result' } });
 
     this.el.append(
-      h('div.toolbar', h('label', 'camera ', this.camera), h('label', this.overlay, ' overlay'), this.freezeBtn, this.stepBtn,
+      h('div.toolbar', h('label', 'camera ', this.camera), this.layers.map(([k, box]) => h('label', box, ` ${k}`)), this.freezeBtn, this.stepBtn,
         h('span', 'frame ', this.seq),
         h('button.primary', { dataset: { role: 'take' }, onclick: () => this.take() }, 'Take frame')),
       this.live, this.seen, this.liveNote,
@@ -108,7 +109,8 @@ export class CameraPage {
     while (this.shown) {
       const started = performance.now();
       try {
-        const got = await this.png(`/cameras/${this.camera.value}.png${this.overlay.checked ? '?overlay=1' : ''}`);
+        const on = this.layers.filter(([, box]) => box.checked).map(([k]) => k);
+        const got = await this.png(`/cameras/${this.camera.value}.png${on.length ? `?overlay=${on.join(',')}` : ''}`);
         if (got) {
           const old = this.live.src;
           this.live.src = got.url;
