@@ -68,7 +68,7 @@ cv::Mat render(const YuyvView& frame, const ClassImage* classes, std::span<const
   }
   // A log that kept every second row (640x240 of a 640x480 camera) looks squashed: show its rows
   // twice so a person sees the scene's proportions (pixel coordinates stay those of the frame).
-  if (w >= 5 * h / 2) cv::resize(cv::Mat(out), out, {w, 4 * h}, 0, 0, cv::INTER_NEAREST);
+  if (w >= 5 * h / 2 && !(layers & kKeepRows)) cv::resize(cv::Mat(out), out, {w, 4 * h}, 0, 0, cv::INTER_NEAREST);
   return out;
 }
 

@@ -27,7 +27,10 @@ struct Overlay {
 // What of the overlay is drawn (the Manager's camera page toggles them): the class image below
 // the camera image (otherwise the camera image again), the blobs' boxes, the horizon, and the
 // ball and goal detections.
-enum OverlayLayer : unsigned { kLayerClasses = 1, kLayerBlobs = 2, kLayerHorizon = 4, kLayerDetections = 8, kAllLayers = 15 };
+// kKeepRows: a log with every second row stays as it is (half the pixels to encode and send;
+// the calibration preview stretches it in the browser instead).
+enum OverlayLayer : unsigned { kLayerClasses = 1, kLayerBlobs = 2, kLayerHorizon = 4, kLayerDetections = 8, kAllLayers = 15,
+                               kKeepRows = 16 };
 
 // The same picture as PNG bytes; without an overlay, the camera image alone. Empty if the
 // frame cannot be drawn.

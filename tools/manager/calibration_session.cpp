@@ -182,7 +182,7 @@ std::optional<std::vector<std::uint8_t>> CalibrationSession::preview(const std::
     vision_.process(h.frame, perception::Stimulus::Everything);
     perception::Overlay overlay;
     overlay.copy_from(vision_);
-    auto png = perception::annotation_png(perception::view_of(h.frame), &overlay);
+    auto png = perception::annotation_png(perception::view_of(h.frame), &overlay, perception::kAllLayers | perception::kKeepRows);
     if (png.empty()) return std::nullopt;
     return png;
   }

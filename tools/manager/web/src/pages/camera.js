@@ -169,6 +169,11 @@ export class CameraPage {
       if (old) URL.revokeObjectURL(old);
     });
     if (t0 !== undefined) this.previewMs.push(performance.now() - t0);
+    // A log with every second row (640x240) comes as it is and is shown with its rows doubled.
+    const f = this.session?.frames.find((x) => x.name === this.frame);
+    const squashed = f && f.width >= 2.5 * f.height;
+    this.preview.style.width = `${this.preview.naturalWidth}px`;
+    this.preview.style.height = `${this.preview.naturalHeight * (squashed ? 2 : 1)}px`;
     this.preview.dataset.frame = this.frame;
     this.preview.dataset.strokes = String(this.session?.strokes ?? 0);
   }
