@@ -59,7 +59,8 @@ std::vector<FrameTap::Info> FrameTap::cameras() const {
   return out;
 }
 
-std::optional<std::vector<std::uint8_t>> FrameTap::png(platform::CameraId camera, bool overlay, int wait_ms, Info* info) {
+std::optional<std::vector<std::uint8_t>> FrameTap::png(platform::CameraId camera, bool overlay, int wait_ms, Info* info,
+                                                      unsigned layers) {
   want();
   const double asked = steady_seconds();
   Slot copy;
@@ -75,9 +76,19 @@ std::optional<std::vector<std::uint8_t>> FrameTap::png(platform::CameraId camera
   }
   if (info) *info = {camera, copy.frame.seq, copy.frame.stamp, copy.frame.width, copy.frame.height, copy.has_overlay};
   const perception::YuyvView view = perception::view_of(copy.frame);
-  auto bytes = perception::annotation_png(view, overlay && copy.has_overlay ? &copy.overlay : nullptr);
+  auto bytes = perception::annotation_png(view, overlay && copy.has_overlay ? &copy.overlay : nullptr, layers);
   if (bytes.empty()) return std::nullopt;
   return bytes;
+}
+
+std::optional<platform::Frame> FrameTap::frame(platform::CameraId camera, int wait_ms) {
+  want();
+  const double asked = steady_seconds();
+  std::unique_lock<std::mutex> lock(mutex_);
+  const Slot& s = slots_[slot_of(camera)];
+  copied_.wait_for(lock, std::chrono::milliseconds(wait_ms), [&] { return s.valid && s.wall >= asked - kWatchSeconds; });
+  if (!s.valid) return std::nullopt;
+  return s.frame;
 }
 
 }  // namespace activa::manager
