@@ -42,7 +42,7 @@ class PerceptionComponent : public ::testing::Test {
     engine.provide<platform::Robot>(&robot);
     engine.provide(&settings);
     engine.provide(&observer);
-    engine.on_error([this](const Component&, const char* what) { ADD_FAILURE() << what; });
+    engine.on_error([](const Component&, const char* what) { ADD_FAILURE() << what; });
     p = engine.find("Perception");
     ASSERT_NE(p, nullptr);
   }
