@@ -15,22 +15,16 @@ params:
   kickoff_wait_s: {type: number, default: 10, min: 0, max: 30, doc: "after their kick-off, play once the ball moved or this passed"}
   ball_moved_m: {type: number, default: 0.2, min: 0.05, max: 2}
   reenter_s: {type: number, default: 5, min: 0, max: 30, doc: "walking in from the side line after a penalty"}
+vars:
+  ref_seen: {type: bool, default: false, doc: "their kick-off: the ball has been seen since it began"}
+  ref_x: {type: number, default: 0, doc: "m: where the ball was first seen then (robot frame; the robot stands)"}
+  ref_y: {type: number, default: 0}
+  moved: {type: bool, default: false, doc: "their kick-off: the ball has moved from there"}
 lua: |
-  -- Their kick-off: where the ball was first seen (robot frame; the robot stands), and whether
-  -- it has moved from there since.
-  ref_x, ref_y, moved = nil, nil, false
-  function watch_kickoff()
-    if state ~= 'WaitKickoff' then
-      ref_x, moved = nil, false
-    elseif Perception.ball_visible and Perception.ball_ground_valid then
-      if ref_x == nil then
-        ref_x, ref_y = Perception.ball_ground_x, Perception.ball_ground_y
-      else
-        local dx, dy = Perception.ball_ground_x - ref_x, Perception.ball_ground_y - ref_y
-        moved = moved or dx * dx + dy * dy > params.ball_moved_m ^ 2
-      end
-    end
-    return moved
+  function ball_placed() return Perception.ball_visible and Perception.ball_ground_valid end
+  function moved_from_ref()
+    local dx, dy = Perception.ball_ground_x - ref_x, Perception.ball_ground_y - ref_y
+    return dx * dx + dy * dy > params.ball_moved_m ^ 2
   end
   function kickoff_x()
     return GameState.kicking == 'theirs' and params.their_kickoff_x or params.our_kickoff_x
@@ -40,7 +34,7 @@ lua: |
     return not GameState.penalised and GameState.state == s
   end
 outputs:
-  kickoff_ball_moved: {type: bool, value: "watch_kickoff()"}
+  kickoff_ball_moved: {type: bool, value: "state == 'WaitKickoff' and moved"}
 initial: Playing
 any:
   - {to: Penalised, when: "GameState.penalised"}
@@ -101,8 +95,16 @@ states:
       Perception: {stimulus: ball}
       Body: {v: 0, w: 0}
       WatchBall: {}
+    on_enter: [{set: ref_seen, to: false}, {set: moved, to: false}]
     transitions:
       - {to: Playing, when: "moved or state_time >= params.kickoff_wait_s"}
+      # Every other step: the first sight of the ball is the reference; any later one may move it.
+      - when: "ball_placed()"
+        do:
+          - {set: moved, to: "moved or (ref_seen and moved_from_ref())"}
+          - {set: ref_x, to: "ref_seen and ref_x or Perception.ball_ground_x"}
+          - {set: ref_y, to: "ref_seen and ref_y or Perception.ball_ground_y"}
+          - {set: ref_seen, to: true}
   Playing:
     activate:
       GameState: {}

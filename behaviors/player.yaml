@@ -9,6 +9,11 @@ params:
   front_kick_deg: {type: number, default: 15, min: 0, max: 90, doc: "net within this bearing: front kick"}
   orbit_up_to_deg: {type: number, default: 110, min: 0, max: 180, doc: "net further off than front_kick_deg but within this: walk round the ball to face it"}
   lost_after_s: {type: number, default: 1.0, min: 0.1, max: 10}
+vars:
+  chosen: {type: enum, values: [kick_front_left, kick_front_right, kick_diagonal_left, kick_diagonal_right, kick_lateral_left, kick_lateral_right], default: kick_front_right, doc: "the kick chosen on leaving SeekNet"}
+  last_bearing: {type: number, default: 1, doc: "deg: where the ball was last seen on the ground, left positive"}
+  orbit_pan: {type: number, default: 0, doc: "deg: the net's bearing when the orbit began"}
+  orbits: {type: number, default: 0, doc: "orbits since the last approach"}
 lua: |
   -- Where the ball must lie for each kick (robot frame, m; motions/README.md), to align to.
   local spot = {
@@ -36,29 +41,13 @@ lua: |
     if a < 65 then return 'kick_diagonal_' .. side end
     return 'kick_lateral_' .. side
   end
-  chosen = 'kick_front_right'
-  last_bearing = 1
-  function remember_bearing()
-    if Perception.ball_visible and Perception.ball_ground_valid then last_bearing = Perception.ball_bearing_deg end
-    return last_bearing
-  end
-  function choose()
-    if state == 'Kick' and state_time == 0 then chosen = kick() end
-    return chosen
-  end
-  -- Walk round the ball towards the net when it is off to the side but not behind.
-  orbit_pan = 0
+  -- The net off to the side but not behind: walk round the ball towards it (twice at most
+  -- between two approaches).
   function should_orbit()
-    orbit_pan = SearchNet.net_pan_deg
-    return SearchNet.net_found and math.abs(orbit_pan) > params.front_kick_deg
-       and math.abs(orbit_pan) < params.orbit_up_to_deg and orbits < 2
+    local a = math.abs(SearchNet.net_pan_deg)
+    return SearchNet.net_found and a > params.front_kick_deg and a < params.orbit_up_to_deg and orbits < 2
   end
-  orbits = 0
-  function count_orbit()
-    if state == 'Orbit' and state_time == 0 then orbits = orbits + 1 end
-    if state == 'Approach' then orbits = 0 end
-    return orbits
-  end
+  function ball_placed() return Perception.ball_visible and Perception.ball_ground_valid end
   function align(axis)
     if not Perception.ball_ground_valid then return 0 end
     local s = spot[chosen]
@@ -67,8 +56,8 @@ lua: |
   end
 outputs:
   # Where the ball was last seen (left positive): the search turns that way first.
-  last_ball_bearing_deg: "remember_bearing()"
-  orbits: "count_orbit()"
+  last_ball_bearing_deg: "last_bearing"
+  orbits: "orbits"
   kick: {type: enum, values: [kick_front_left, kick_front_right, kick_diagonal_left, kick_diagonal_right, kick_lateral_left, kick_lateral_right], value: "chosen"}
 initial: LookForBall
 any:
@@ -81,22 +70,27 @@ states:
       SearchBall: {turn: "last_bearing >= 0 and 1 or -1"}
     transitions:
       - {to: Approach, when: "Perception.ball_visible", for: 0.1}
+      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}]}
   Approach:
     activate:
       Inertial: {}
       Perception: {stimulus: ball}
       FollowBall: {}
+    on_enter: [{set: orbits, to: 0}]
     transitions:
       - {to: LookForBall, when: "Perception.ball_age > params.lost_after_s"}
-      - {to: SeekNet, when: "Perception.ball_visible and Perception.ball_ground_valid and Perception.ball_distance < params.kick_distance_m"}
+      - {to: SeekNet, when: "ball_placed() and Perception.ball_distance < params.kick_distance_m"}
+      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}]}
   SeekNet:
     activate:
       Inertial: {}
       SearchNet: {goal: "params.goal"}
     transitions:
-      - {to: Orbit, when: "SearchNet.complete and Perception.ball_visible and should_orbit()"}
-      - {to: Kick, when: "SearchNet.complete and Perception.ball_visible"}
+      - {to: Orbit, when: "SearchNet.complete and Perception.ball_visible and should_orbit()",
+         do: [{set: orbit_pan, to: "SearchNet.net_pan_deg"}]}
+      - {to: Kick, when: "SearchNet.complete and Perception.ball_visible", do: [{set: chosen, to: "kick()"}]}
       - {to: LookForBall, when: "SearchNet.complete and state_time > 1.5 and not Perception.ball_visible"}
+      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}]}
   Orbit:
     # Round the ball by the net's bearing (the turn rate is max_sideways / radius), then look again.
     activate:
@@ -104,18 +98,21 @@ states:
       Perception: {stimulus: ball}
       FaceBall: {}
       Orbit: {direction: "orbit_pan > 0 and 1 or -1", radius_m: 0.25}
+    on_enter: [{set: orbits, to: "orbits + 1"}]
     transitions:
       - {to: Approach, when: "Perception.ball_age > params.lost_after_s or (Perception.ball_ground_valid and Perception.ball_distance > 0.5)"}
       - {to: SeekNet, when: "state_time > math.rad(math.abs(orbit_pan)) / 0.2"}
+      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}]}
   Kick:
     activate:
       Inertial: {}
       Perception: {stimulus: ball}
       FaceBall: {}
-      FixMove: {movement: "choose()", align_x: "align(1)", align_y: "align(2)"}
+      FixMove: {movement: "chosen", align_x: "align(1)", align_y: "align(2)"}
     transitions:
       - {to: Approach, when: "FixMove.done and Perception.ball_visible"}
       - {to: LookForBall, when: "FixMove.done or FixMove.phase == 'failed'"}
+      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}]}
   Fallen:
     activate:
       Inertial: {}

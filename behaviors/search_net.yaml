@@ -7,49 +7,36 @@ rate_hz: 10
 params:
   goal: {type: enum, values: [blue, yellow], default: blue, doc: "the net to find"}
   sweep_s: {type: number, default: 4, min: 1, max: 20}
+vars:
+  saved_pan: {type: number, default: 0, doc: "deg: where the head looked (at the ball) when the scan began"}
+  saved_tilt: {type: number, default: 20, doc: "deg: likewise"}
+  found: {type: bool, default: false, doc: "the net was seen in this scan"}
+  centred: {type: bool, default: false, doc: "the net was seen near the image centre (its bearing is best then)"}
+  in_view: {type: bool, default: false, doc: "the net is in the image now"}
+  net_pan: {type: number, default: 0, doc: "deg: the net's bearing, left positive"}
+  own_seen: {type: bool, default: false, doc: "our own goal was seen in this scan"}
+  own_pan: {type: number, default: 0, doc: "deg: our own goal's bearing"}
 lua: |
-  saved_pan, saved_tilt = 0, 20
-  centred, in_view = false, false
-  found, net_pan, own_seen, own_pan = false, 0, false, 0
   local half_fov_tan = math.tan(math.rad(47.8 / 2))
   -- Bearing of a goal seen at normalised image x: head pan plus the angle within the image.
-  local function bearing(x) return Head.pan_deg - math.deg(math.atan(x * half_fov_tan)) end
-  -- Called every step from an output: remembers the head at the start of the scan, and the
-  -- bearings of the net and of our own goal while scanning.
-  function observe()
-    if state == 'Scanning' then
-      if state_time == 0 then
-        saved_pan, saved_tilt = Head.pan_deg, Head.tilt_deg
-        found, own_seen, centred, in_view = false, false, false, false
-      end
-      -- (not "c and a or b": that gives b whenever a is false)
-      local net_vis, net_x, own_vis, own_x
-      if params.goal == 'blue' then
-        net_vis, net_x = Perception.blue_goal_visible, Perception.blue_goal_x
-        own_vis, own_x = Perception.yellow_goal_visible, Perception.yellow_goal_x
-      else
-        net_vis, net_x = Perception.yellow_goal_visible, Perception.yellow_goal_x
-        own_vis, own_x = Perception.blue_goal_visible, Perception.blue_goal_x
-      end
-      in_view = net_vis
-      if net_vis then
-        -- A goal at the image border is seen in part: its bearing is best taken centred.
-        if not centred then net_pan = bearing(net_x) end
-        found = true
-        centred = centred or math.abs(net_x) < 0.25
-      end
-      if own_vis then
-        own_seen = true
-        own_pan = bearing(own_x)
-      end
-    end
-    return found
+  function bearing(x) return Head.pan_deg - math.deg(math.atan(x * half_fov_tan)) end
+  -- The net and our own goal as Perception sees them now, by the goal we play for.
+  -- (not "c and a or b" for booleans: that gives b whenever a is false)
+  function net_visible()
+    if params.goal == 'blue' then return Perception.blue_goal_visible end
+    return Perception.yellow_goal_visible
   end
+  function net_x() return params.goal == 'blue' and Perception.blue_goal_x or Perception.yellow_goal_x end
+  function own_visible()
+    if params.goal == 'blue' then return Perception.yellow_goal_visible end
+    return Perception.blue_goal_visible
+  end
+  function own_x() return params.goal == 'blue' and Perception.yellow_goal_x or Perception.blue_goal_x end
   function scan_pan(t, period)
     return math.max(-110, math.min(110, -110 + 220 * t / period))
   end
 outputs:
-  net_found: {type: bool, value: "observe()"}
+  net_found: {type: bool, value: "found"}
   net_pan_deg: "net_pan"
   own_goal_seen: {type: bool, value: "own_seen"}
   own_goal_pan_deg: "own_pan"
@@ -60,9 +47,26 @@ states:
     activate:
       Perception: {stimulus: goals, camera: top}
       Head: {mode: position, pan_deg: "scan_pan(state_time, params.sweep_s)", tilt_deg: -5}
+    on_enter:
+      - {set: saved_pan, to: "Head.pan_deg"}
+      - {set: saved_tilt, to: "Head.tilt_deg"}
+      - {set: found, to: false}
+      - {set: centred, to: false}
+      - {set: in_view, to: false}
+      - {set: own_seen, to: false}
     transitions:
       - {to: Recovering, when: "found and (centred or not in_view) and state_time > 0.3"}
       - {to: Recovering, when: "state_time >= params.sweep_s + 0.3"}
+      # Every other step of the scan: note the bearings of the net and of our own goal. A goal
+      # at the image border is seen in part: the net's bearing is kept once taken centred.
+      - when: "true"
+        do:
+          - {set: in_view, to: "net_visible()"}
+          - {set: net_pan, to: "net_visible() and not centred and bearing(net_x()) or net_pan"}
+          - {set: found, to: "found or net_visible()"}
+          - {set: centred, to: "centred or (net_visible() and math.abs(net_x()) < 0.25)"}
+          - {set: own_pan, to: "own_visible() and bearing(own_x()) or own_pan"}
+          - {set: own_seen, to: "own_seen or own_visible()"}
   Recovering:
     activate:
       Perception: {stimulus: ball, camera: bottom}

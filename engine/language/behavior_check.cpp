@@ -216,6 +216,11 @@ CheckedSet check_behaviors(const std::vector<SourceFile>& files, const Catalogue
   return check_parsed(ptrs, base);
 }
 
+bool is_behavior_test_file(const std::string& path) {
+  const std::string suffix = ".test.yaml";
+  return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 std::vector<SourceFile> read_behavior_files(const std::vector<std::string>& paths, Diagnostics& diags) {
   std::vector<std::string> files;
   for (const auto& p : paths) {
@@ -223,7 +228,8 @@ std::vector<SourceFile> read_behavior_files(const std::vector<std::string>& path
     if (fs::is_directory(p, ec)) {
       std::vector<std::string> in_dir;
       for (const auto& e : fs::directory_iterator(p, ec))
-        if (e.is_regular_file() && e.path().extension() == ".yaml" && e.path().filename().string()[0] != '.')
+        if (e.is_regular_file() && e.path().extension() == ".yaml" && e.path().filename().string()[0] != '.' &&
+            !is_behavior_test_file(e.path().string()))  // its unit tests sit beside a behaviour
           in_dir.push_back(e.path().string());
       std::sort(in_dir.begin(), in_dir.end());
       files.insert(files.end(), in_dir.begin(), in_dir.end());

@@ -65,6 +65,8 @@ CheckedSet check_parsed(const std::vector<const ParsedFile*>& files, const Catal
                         CompileCache* cache = nullptr, const LuaSandbox::Limits& limits = {});
 
 // Files given as paths or folders (every *.yaml inside), read from disk.
+// A behaviour's unit tests (NAME.test.yaml, run by `activa test`): beside the behaviours, never one of them.
+bool is_behavior_test_file(const std::string& path);
 std::vector<SourceFile> read_behavior_files(const std::vector<std::string>& paths, Diagnostics& diags);
 
 }  // namespace activa

@@ -204,6 +204,40 @@ class Parser {
     return p;
   }
 
+  // A list of {set: VAR, to: "lua expression"}, run in order.
+  std::vector<ActionDef> actions(const YAML::Node& n, const char* what) {
+    std::vector<ActionDef> out;
+    if (!n.IsSequence()) {
+      if (!n.IsNull()) error(n, std::string(what) + " must be a list of {set: <var>, to: <Lua expression>} (run in order)");
+      return out;
+    }
+    for (const auto& an : n) {
+      ActionDef a;
+      a.mark = mark(an);
+      bool has_set = false, has_to = false;
+      if (!an.IsMap()) {
+        error(an, std::string("an action in ") + what + " is {set: <var>, to: <Lua expression>}");
+        continue;
+      }
+      each(an, "an action", [&](const std::string& k, const YAML::Node& kn, const YAML::Node& v) {
+        if (k == "set") {
+          has_set = name_of(v, "set", a.var);
+          a.var_mark = mark(v);
+        } else if (k == "to") {
+          has_to = string_of(v, "to", a.to);
+          a.to_mark = text_mark(v);
+          a.to_plain = is_plain(v);
+        } else {
+          error(kn, "unknown key '" + k + "' in an action (expected set, to)");
+        }
+      });
+      if (!has_set) error(an, "an action needs set: <var>");
+      if (!has_to) error(an, "an action needs to: <Lua expression>");
+      out.push_back(std::move(a));
+    }
+    return out;
+  }
+
   TransitionDef transition(const YAML::Node& n) {
     TransitionDef t;
     t.mark = mark(n);
@@ -219,12 +253,15 @@ class Parser {
       } else if (k == "for") {
         if (number_of(v, "for", t.hold) && (t.hold < 0 || t.hold > limits::kMaxHoldSeconds))
           error(v, "for: must be between 0 and " + number_text_of(limits::kMaxHoldSeconds) + " seconds");
+      } else if (k == "do") {
+        t.actions = actions(v, "do");
       } else {
-        error(kn, "unknown key '" + k + "' in a transition (expected to, when, for)");
+        error(kn, "unknown key '" + k + "' in a transition (expected to, when, for, do)");
       }
     });
     if (!n.IsMap()) return t;  // each() reported it
-    if (!has_to) error(n, "transition needs to: <state>");
+    t.internal = !has_to && n["do"];
+    if (!has_to && !t.internal) error(n, "transition needs to: <state> (or only do: <actions>, an internal transition)");
     if (!has_when) error(n, "transition needs when: <Lua guard>");
     return t;
   }
@@ -278,9 +315,14 @@ class Parser {
         });
       } else if (k == "transitions") {
         s.transitions = transitions(v);
+      } else if (k == "on_enter") {
+        s.on_enter = actions(v, "on_enter");
+      } else if (k == "on_exit") {
+        s.on_exit = actions(v, "on_exit");
       } else if (k == "doc") {
       } else {
-        error(kn, "unknown key '" + k + "' in state '" + name + "' (expected activate, transitions, doc)");
+        error(kn, "unknown key '" + k + "' in state '" + name +
+                      "' (expected activate, transitions, on_enter, on_exit, doc)");
       }
     });
     return s;
@@ -322,6 +364,10 @@ class Parser {
         each(v, "params", [&](const std::string& name, const YAML::Node& pk, const YAML::Node& pv) {
           b.params.push_back({port(name, pv, true, nullptr, nullptr), mark(pk)});
         });
+      } else if (k == "vars") {
+        each(v, "vars", [&](const std::string& name, const YAML::Node& vk, const YAML::Node& vv) {
+          b.vars.push_back({port(name, vv, true, nullptr, nullptr), mark(vk)});
+        });
       } else if (k == "outputs") {
         each(v, "outputs", [&](const std::string& name, const YAML::Node& ok, const YAML::Node& ov) {
           OutputDef o;
@@ -348,7 +394,7 @@ class Parser {
         if (b.states.empty() && (v.IsMap() || v.IsNull())) error(kn, "a state machine needs at least one state");
       } else if (k == "doc") {
       } else {
-        error(kn, "unknown key '" + k + "' (expected component, rate_hz, params, outputs, lua, initial, any, states, doc)");
+        error(kn, "unknown key '" + k + "' (expected component, rate_hz, params, vars, outputs, lua, initial, any, states, doc)");
       }
     });
     const SourceMark top{file_, 1, 1};

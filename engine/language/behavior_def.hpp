@@ -49,12 +49,28 @@ struct ActivationDef {
   bool restart = false;  // "$restart": restarted on entering the state even if already held
 };
 
+// One assignment of an action (`- {set: chosen, to: "kick()"}`): run once, in order, at the
+// moment of a transition; the only place a var changes.
+struct ActionDef {
+  std::string var;
+  SourceMark var_mark;
+  std::string to;  // a Lua expression, or an enum var's choice
+  SourceMark to_mark;
+  bool to_plain = false;  // written unquoted (a number or true/false is that value)
+  SourceMark mark;
+};
+
 struct TransitionDef {
   std::string to;
   SourceMark to_mark;
   std::string when;
   SourceMark when_mark;
   double hold = 0;  // "for": seconds the guard must stay true
+  std::vector<ActionDef> actions;  // "do": between the old state's on_exit and the new one's on_enter
+  // No to:, only do: -- an internal transition (UML's): its actions run and the state stays
+  // (not exited, not re-entered, its time goes on). Memory that follows the world while in a
+  // state (where the ball was last seen) is kept so.
+  bool internal = false;
   SourceMark mark;
 };
 
@@ -63,6 +79,7 @@ struct StateDef {
   SourceMark mark;
   std::vector<ActivationDef> activate;
   std::vector<TransitionDef> transitions;
+  std::vector<ActionDef> on_enter, on_exit;
 };
 
 struct BehaviorDef {
@@ -71,6 +88,7 @@ struct BehaviorDef {
   SourceMark component_mark;
   double rate_hz = 10;
   std::vector<ParamDef> params;
+  std::vector<ParamDef> vars;  // declared memory: typed like params, set only by actions
   std::vector<OutputDef> outputs;
   std::string lua;  // helper functions shared by the file's expressions
   SourceMark lua_mark;

@@ -58,6 +58,13 @@ PortSpec state_time_output_spec() {
   return p;
 }
 
+PortSpec var_output_spec(const PortSpec& var) {
+  PortSpec p = var;
+  p.name = "var." + var.name;
+  if (p.doc.empty()) p.doc = "a var (declared memory)";
+  return p;
+}
+
 void Catalogue::add_behavior(const BehaviorDef& def) {
   ComponentInfo info;
   info.name = def.component;
@@ -66,6 +73,7 @@ void Catalogue::add_behavior(const BehaviorDef& def) {
   for (const auto& o : def.outputs) info.outputs.push_back(o.spec);
   info.outputs.push_back(state_output_spec(def));
   info.outputs.push_back(state_time_output_spec());
+  for (const auto& v : def.vars) info.outputs.push_back(var_output_spec(v.spec));
   std::set<std::string> kids;
   for (const auto& s : def.states)
     for (const auto& a : s.activate) kids.insert(a.component);

@@ -44,5 +44,8 @@ class Catalogue {
 // The outputs every state machine has besides its declared ones.
 PortSpec state_output_spec(const BehaviorDef& def);
 PortSpec state_time_output_spec();
+// A var, shown as an output named "var.NAME" so that snapshots and the Manager show it (no
+// other file can read it: `Player.var` is no output).
+PortSpec var_output_spec(const PortSpec& var);
 
 }  // namespace activa

@@ -14,6 +14,9 @@ namespace activa {
 FsmComponent::FsmComponent(std::shared_ptr<FsmProgram> program)
     : Component(program->component, program->rate_hz), program_(std::move(program)) {
   declare_ports(*program_, nullptr);
+  // The program's Lua already holds every var at its default (compile_behavior put it there).
+  for (const auto& v : program_->vars) vars_.push_back(v.def);
+  for (std::size_t i = 0; i < vars_.size(); ++i) set_output(var_out_ + static_cast<int>(i), vars_[i]);
 }
 
 void FsmComponent::adopt_ports(const FsmProgram& program) {
@@ -45,6 +48,90 @@ void FsmComponent::declare_ports(const FsmProgram& program, const std::vector<do
   ports_of_ = &program;
   state_out_ = output_index("state");
   state_time_out_ = output_index("state_time");
+  var_out_ = program.vars.empty() ? -1 : output_index(var_output_spec(program.vars.front()).name);
+}
+
+void FsmComponent::set_var(std::size_t i, double v, const Context* ctx) {
+  const FsmProgram& p = *program_;
+  const PortSpec& spec = p.vars[i];
+  lua_State* L = p.lua->state();
+  lua_rawgeti(L, LUA_REGISTRYINDEX, p.lua->bound_ref());
+  lua_rawgeti(L, LUA_REGISTRYINDEX, p.var_key_refs[i]);
+  push_port(L, spec, v, p.var_choice_refs[i]);  // the key exists: setting it allocates nothing
+  lua_rawset(L, -3);
+  lua_pop(L, 1);
+  set_output(var_out_ + static_cast<int>(i), v);
+  const bool changed = vars_[i] != v;
+  vars_[i] = v;
+  if (!changed || !ctx) return;
+  if (const auto* events = ctx->find<BehaviorEvents>(); events && events->on_var) events->on_var(*this, spec.name, spec.format(v));
+}
+
+void FsmComponent::run_actions(const std::vector<FsmProgram::Action>& actions, const Context& ctx) {
+  const FsmProgram& p = *program_;
+  lua_State* L = p.lua->state();
+  for (const auto& a : actions) {
+    const auto i = static_cast<std::size_t>(a.var);
+    if (a.constant) {
+      set_var(i, a.value, &ctx);
+      continue;
+    }
+    if (a.expr.ref < 0) continue;
+    if (!p.lua->call(a.expr.ref, error_)) {
+      report(a.expr, error_, ctx, "the var keeps its value");
+      continue;
+    }
+    const PortSpec& spec = p.vars[i];
+    const int type = lua_type(L, -1);
+    double v = 0;
+    bool ok = false;
+    switch (spec.type) {
+      case PortType::Number:
+        ok = type == LUA_TNUMBER;
+        v = ok ? spec.coerce(lua_tonumber(L, -1)) : 0;
+        break;
+      case PortType::Bool:
+        ok = type == LUA_TBOOLEAN;
+        v = ok && lua_toboolean(L, -1) ? 1 : 0;
+        break;
+      case PortType::Enum:
+        v = type == LUA_TSTRING ? spec.choice_index(lua_tostring(L, -1)) : -1;
+        ok = v >= 0;
+        break;
+    }
+    const char* got = lua_typename(L, type);
+    lua_pop(L, 1);
+    if (ok)
+      set_var(i, v, &ctx);
+    else
+      report(a.expr,
+             "gives " + std::string(spec.type == PortType::Enum && type == LUA_TSTRING ? "a string that is not one of its values" : got) +
+                 ", which var '" + spec.name + "' (" + std::string(spec.type_name()) + ") cannot take",
+             ctx, "the var keeps its value");
+  }
+}
+
+void FsmComponent::carry_vars(const FsmProgram& old) {
+  const FsmProgram& p = *program_;
+  std::vector<double> values;
+  for (std::size_t i = 0; i < p.vars.size(); ++i) {
+    const PortSpec& v = p.vars[i];
+    double value = v.def;
+    const int o = old.var_index(v.name);
+    if (o >= 0 && static_cast<std::size_t>(o) < vars_.size() && old.vars[static_cast<std::size_t>(o)].type == v.type) {
+      const double live = vars_[static_cast<std::size_t>(o)];
+      if (v.type != PortType::Enum) {
+        value = v.coerce(live);
+      } else {
+        const auto& choices = old.vars[static_cast<std::size_t>(o)].choices;
+        const int c = live >= 0 && live < static_cast<double>(choices.size()) ? v.choice_index(choices[static_cast<std::size_t>(live)]) : -1;
+        if (c >= 0) value = c;
+      }
+    }
+    values.push_back(value);
+  }
+  vars_ = values;
+  for (std::size_t i = 0; i < vars_.size(); ++i) set_var(i, vars_[i], nullptr);
 }
 
 const std::string& FsmComponent::state_name() const {
@@ -52,7 +139,7 @@ const std::string& FsmComponent::state_name() const {
   return state_ >= 0 ? program_->states[static_cast<std::size_t>(state_)].name : none;
 }
 
-void FsmComponent::report(const FsmProgram::Expr& e, const std::string& what, const Context& ctx) {
+void FsmComponent::report(const FsmProgram::Expr& e, const std::string& what, const Context& ctx, const char* effect) {
   if (e.reported) return;
   e.reported = true;
   std::string msg;
@@ -62,7 +149,7 @@ void FsmComponent::report(const FsmProgram::Expr& e, const std::string& what, co
     at.line = line;
     at.col = 1;
   }
-  const Diagnostic d = error_at(at, msg + " in `" + e.text + "` (counts as false; reported once)");
+  const Diagnostic d = error_at(at, msg + " in `" + e.text + "` (" + effect + "; reported once)");
   const auto* events = ctx.find<BehaviorEvents>();
   if (events && events->on_diagnostic)
     events->on_diagnostic(d);
@@ -75,7 +162,7 @@ void FsmComponent::bind_state(const Context& ctx) {
   if (!p.reads_state && !p.reads_state_time) return;
   lua_State* L = p.lua->state();
   lua_rawgeti(L, LUA_REGISTRYINDEX, p.lua->bound_ref());
-  if (p.reads_state) {
+  if (p.reads_state && state_ >= 0) {  // before the first state is entered it reads false
     lua_rawgeti(L, LUA_REGISTRYINDEX, p.state_key_ref);
     lua_rawgeti(L, LUA_REGISTRYINDEX, p.state_name_refs[static_cast<std::size_t>(state_)]);
     lua_rawset(L, -3);
@@ -88,28 +175,6 @@ void FsmComponent::bind_state(const Context& ctx) {
   lua_pop(L, 1);
 }
 
-namespace {
-// Allocates nothing (see FsmProgram::Binding): an enum is one of its pre-made strings, and a
-// value outside the choices is false, never nil (nil would remove the key from the table).
-void push_port(lua_State* L, const PortSpec& spec, double v, const std::vector<int>& choice_refs) {
-  switch (spec.type) {
-    case PortType::Number:
-      lua_pushnumber(L, v);
-      break;
-    case PortType::Bool:
-      lua_pushboolean(L, v != 0.0);
-      break;
-    case PortType::Enum: {
-      const auto i = static_cast<std::size_t>(v);
-      if (v >= 0 && i < choice_refs.size())
-        lua_rawgeti(L, LUA_REGISTRYINDEX, choice_refs[i]);
-      else
-        lua_pushboolean(L, 0);
-      break;
-    }
-  }
-}
-}  // namespace
 
 // The frozen snapshot: only the outputs this file reads, its params, its state. Nothing else
 // runs during this component's step, so the values cannot change under its expressions.
@@ -180,13 +245,18 @@ void FsmComponent::transfer(const FsmProgram::State* from, const FsmProgram::Sta
   }
 }
 
-void FsmComponent::enter(int s, const Context& ctx) {
+void FsmComponent::enter(int s, const Context& ctx, const FsmProgram::Transition* via) {
   const FsmProgram::State* from = state_ >= 0 ? &program_->states[static_cast<std::size_t>(state_)] : nullptr;
-  enter_from(from, state_name(), s, ctx);
+  enter_from(from, state_name(), s, ctx, from ? &from->on_exit : nullptr, via ? &via->actions : nullptr);
 }
 
-void FsmComponent::enter_from(const FsmProgram::State* from, const std::string& from_name, int s, const Context& ctx) {
+void FsmComponent::enter_from(const FsmProgram::State* from, const std::string& from_name, int s, const Context& ctx,
+                              const std::vector<FsmProgram::Action>* exits, const std::vector<FsmProgram::Action>* via) {
   const FsmProgram& p = *program_;
+  // Actions in order, at the moment of the transition: the old state's on_exit (still in it),
+  // the transition's do:, then (in the new state) its on_enter.
+  if (exits) run_actions(*exits, ctx);
+  if (via) run_actions(*via, ctx);
   state_ = s;
   entered_at_ = ctx.now();
   hold_state_.assign(p.states[static_cast<std::size_t>(s)].transitions.size(), -1);
@@ -201,9 +271,15 @@ void FsmComponent::enter_from(const FsmProgram::State* from, const std::string& 
     events->on_transition(*this, from_name, state_name());
   set_output(state_out_, state_);
   set_output(state_time_out_, 0);
+  const auto& entry = p.states[static_cast<std::size_t>(s)].on_enter;
+  if (!entry.empty()) {
+    bind_state(ctx);
+    run_actions(entry, ctx);
+  }
 }
 
 void FsmComponent::on_start(const Context& ctx) {
+  bind(ctx);  // the initial state's on_enter reads the world as it is now
   state_ = -1;
   hold_any_.assign(program_->any.size(), -1);
   any_values_.assign(program_->any.size(), MachineStatus::kNotEvaluated);
@@ -283,16 +359,20 @@ void FsmComponent::step(const Context& ctx) {
       continue;  // already there: an any-transition does not re-enter its own target
     }
     if (fires(t, hold_any_[i], any_values_[i], ctx)) {
-      enter(t.to, ctx);
+      enter(t.to, ctx, &t);
       fired = true;
     }
   }
   const auto& trans = p.states[static_cast<std::size_t>(state_)].transitions;
-  for (std::size_t i = 0; i < trans.size() && !fired; ++i)
-    if (trans[i].to >= 0 && fires(trans[i], hold_state_[i], state_values_[i], ctx)) {
-      enter(trans[i].to, ctx);
-      fired = true;
-    }
+  for (std::size_t i = 0; i < trans.size() && !fired; ++i) {
+    const auto& t = trans[i];
+    if ((t.to < 0 && !t.internal) || !fires(t, hold_state_[i], state_values_[i], ctx)) continue;
+    fired = true;
+    if (t.internal)
+      run_actions(t.actions, ctx);  // the state stays: never exited, its time goes on
+    else
+      enter(t.to, ctx, &t);
+  }
   if (fired) bind_state(ctx);  // at most one transition per step: no A->B->A spin in a cycle
   apply_modulations(ctx);
   lua_State* L = p.lua->state();
@@ -323,6 +403,7 @@ std::shared_ptr<FsmProgram> FsmComponent::swap(std::shared_ptr<FsmProgram> progr
   forced_ = -1;  // an index into the old program's states
   if (ports_of_ != program_.get()) adopt_ports(*program_);  // the caller did not: do it now
   set_default_rate(program_->rate_hz);
+  carry_vars(*old);
   if (!active()) {
     state_ = -1;
     return old;
@@ -339,7 +420,9 @@ std::shared_ptr<FsmProgram> FsmComponent::swap(std::shared_ptr<FsmProgram> progr
   } else {
     const std::string from_name = from ? from->name : std::string();
     const Context ctx(*engine(), engine()->services(), engine()->clock().now(), 0);
-    enter_from(from, from_name, program_->initial, ctx);
+    state_ = -1;  // an index into the old program's states
+    bind(ctx);    // the new program's tables, for the new initial state's on_enter
+    enter_from(from, from_name, program_->initial, ctx, nullptr, nullptr);  // the old on_exit is the old program's
   }
   set_output(state_out_, state_);
   return old;
@@ -347,9 +430,10 @@ std::shared_ptr<FsmProgram> FsmComponent::swap(std::shared_ptr<FsmProgram> progr
 
 bool FsmComponent::machine_structure(MachineStructure& out) const {
   const FsmProgram& p = *program_;
-  auto transition = [&](const FsmProgram::Transition& t) {
+  auto transition = [&](const FsmProgram::Transition& t, const std::string& owner) {
     MachineStructure::Transition o;
     o.to = t.to >= 0 ? p.states[static_cast<std::size_t>(t.to)].name : std::string();
+    if (t.internal) o.to = owner;  // drawn as a loop on its state
     o.when = t.guard.text;
     o.hold = t.hold;
     o.line = t.guard.mark.line;
@@ -358,12 +442,12 @@ bool FsmComponent::machine_structure(MachineStructure& out) const {
   out = MachineStructure{};
   out.file = p.file;
   out.initial = p.states.empty() ? std::string() : p.states[static_cast<std::size_t>(p.initial)].name;
-  for (const auto& t : p.any) out.any.push_back(transition(t));
+  for (const auto& t : p.any) out.any.push_back(transition(t, std::string()));
   for (const auto& s : p.states) {
     MachineStructure::State& o = out.states.emplace_back();
     o.name = s.name;
     for (const auto& a : s.activations) o.activates.push_back(a.component);
-    for (const auto& t : s.transitions) o.transitions.push_back(transition(t));
+    for (const auto& t : s.transitions) o.transitions.push_back(transition(t, s.name));
   }
   return true;
 }

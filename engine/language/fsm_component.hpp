@@ -31,6 +31,8 @@ class FsmComponent : public Component {
   const std::shared_ptr<FsmProgram>& program_ptr() const { return program_; }
   int state() const { return state_; }
   const std::string& state_name() const;
+  // The vars' values, in the order of the program's vars (a bool is 0/1, an enum its index).
+  const std::vector<double>& vars() const { return vars_; }
 
   void on_start(const Context& ctx) override;
   void on_stop(const Context& ctx) override;
@@ -46,10 +48,20 @@ class FsmComponent : public Component {
   void bind_state(const Context& ctx);
   bool guard(const FsmProgram::Expr& e, const Context& ctx);
   bool fires(const FsmProgram::Transition& t, Nanos& since, signed char& value, const Context& ctx);
-  void enter(int s, const Context& ctx);
-  void enter_from(const FsmProgram::State* from, const std::string& from_name, int s, const Context& ctx);
+  void enter(int s, const Context& ctx, const FsmProgram::Transition* via = nullptr);
+  // `exits`, `via`: the actions run before the state changes (the old state's on_exit, the
+  // transition's do:); the new state's on_enter runs after.
+  void enter_from(const FsmProgram::State* from, const std::string& from_name, int s, const Context& ctx,
+                  const std::vector<FsmProgram::Action>* exits, const std::vector<FsmProgram::Action>* via);
+  void run_actions(const std::vector<FsmProgram::Action>& actions, const Context& ctx);
+  void set_var(std::size_t i, double v, const Context* ctx);
+  // After a reload: each var of the new program keeps the value of the old one of its name and
+  // type (an enum by the name of its choice); a new var, or one whose type changed, starts at
+  // its default.
+  void carry_vars(const FsmProgram& old);
   void apply_modulations(const Context& ctx);
-  void report(const FsmProgram::Expr& e, const std::string& what, const Context& ctx);
+  void report(const FsmProgram::Expr& e, const std::string& what, const Context& ctx,
+              const char* effect = "counts as false");
   // Releases what `from` activates and `to` does not, then activates `to`'s components.
   // `entering`: a state transition (not a reload), where $restart entries start afresh.
   void transfer(const FsmProgram::State* from, const FsmProgram::State& to, bool entering);
@@ -63,7 +75,8 @@ class FsmComponent : public Component {
   static constexpr std::size_t kRecent = 8;
   std::array<MachineStatus::Record, kRecent> recent_;  // the last transitions, a ring
   std::size_t recent_count_ = 0;
-  int state_out_ = -1, state_time_out_ = -1;
+  int state_out_ = -1, state_time_out_ = -1, var_out_ = -1;  // var_out_: the first var's output
+  std::vector<double> vars_;
   const FsmProgram* ports_of_ = nullptr;  // the program whose ports are declared
   std::string error_;  // reused buffer for Lua error messages
 };

@@ -48,9 +48,9 @@ TEST_F(Hostile, BoundNamesCannotBeAssignedOrChangedWhileRunning) {
   dir.write("guarded.yaml", R"Y(component: Guarded
 rate_hz: 100
 lua: |
-  function clobber() Sensor = 'x' return true end
+  function clobber() _ENV.Sensor = 'x' return true end
   function poke() Sensor.x = 5 return true end
-  function restate() state = 'B' return true end
+  function restate() _ENV.state = 'B' return true end
 initial: A
 states:
   A:

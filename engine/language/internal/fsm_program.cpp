@@ -9,7 +9,9 @@
 
 #include "engine/core/engine.hpp"
 #include "engine/language/internal/lua_library.hpp"
+#include "engine/files/yaml_reader.hpp"
 #include "engine/language/internal/lua_references.hpp"
+#include "engine/language/internal/lua_writes.hpp"
 #include "engine/language/limits.hpp"
 
 namespace activa {
@@ -66,6 +68,8 @@ class Compiler {
     for (const auto& o : def_.outputs) p.outputs.push_back(o.spec);
     p.outputs.push_back(state_output_spec(def_));
     p.outputs.push_back(state_time_output_spec());
+    for (const auto& vd : def_.vars) p.vars.push_back(vd.spec);
+    for (const auto& v : p.vars) p.outputs.push_back(var_output_spec(v));
     load_started_ = p.lua->limits().clock();
 
     if (def_.states.size() > limits::kMaxStatesPerMachine) {
@@ -80,6 +84,8 @@ class Compiler {
         structural(error_at(o.mark, "output '" + o.spec.name +
                                         "' is reserved: every state machine has the outputs state and state_time"));
 
+    check_vars();
+    if (!preset_vars()) return nullptr;
     bool lua_ran = false;
     if (characters(def_.lua) > limits::kMaxLuaBlockChars) {
       structural(error_at(def_.lua_mark, "the lua: block is " + std::to_string(characters(def_.lua)) +
@@ -90,6 +96,11 @@ class Compiler {
       lua_ran = err.empty();
     }
     collect_globals();
+    check_helper_writes();
+    if (std::string err; !p.lua->seal(err)) {
+      d_.push_back(error_at(def_.lua_mark.line > 0 ? def_.lua_mark : def_.component_mark, "Lua: " + err + " (ending the load)"));
+      return nullptr;
+    }
     // Helper functions may read state, state_time, params and outputs where no expression
     // shows it: bind all of those they name.
     if (lua_ran) {
@@ -118,7 +129,11 @@ class Compiler {
     if (p.initial < 0 && !def_.initial.empty() && !def_.states.empty())  // no states: reported already
       d_.push_back(error_at(def_.initial_mark, "initial state '" + def_.initial + "' is not defined"));
 
-    for (const auto& t : def_.any) p.any.push_back(transition(t, visible_anywhere, "any state"));
+    for (const auto& t : def_.any) {
+      if (t.internal)
+        d_.push_back(error_at(t.mark, "an internal transition (do: without to:) belongs to a state, not to any:"));
+      p.any.push_back(transition(t, visible_anywhere, "any state"));
+    }
     for (const auto& s : def_.states) {
       FsmProgram::State st;
       st.name = s.name;
@@ -134,6 +149,8 @@ class Compiler {
         st.activations.push_back(activation(a, visible, s.name));
       }
       for (const auto& t : s.transitions) st.transitions.push_back(transition(t, visible, "state '" + s.name + "'"));
+      st.on_enter = actions(s.on_enter, visible, "on_enter of state '" + s.name + "'");
+      st.on_exit = actions(s.on_exit, visible, "on_exit of state '" + s.name + "'");
       p.states.push_back(std::move(st));
     }
     for (const auto& o : def_.outputs)  // an output without value: was reported by the parser
@@ -179,13 +196,14 @@ class Compiler {
     }
     lua_pop(L, 1);
     for (const char* g : {"params", "state", "state_time"}) globals_.insert(g);
+    for (const auto& v : p_->vars) globals_.insert(v.name);
   }
 
   // A global of the lua: block named like a component would hide that component from every
   // expression of the file (and the checker could not see what they read).
   void check_shadowing(const std::vector<LuaReference>& refs) {
     for (const auto& g : globals_) {
-      if (!find(g)) continue;
+      if (!find(g) || p_->var_index(g) >= 0) continue;  // a var named so is reported by check_vars
       SourceMark at = def_.lua_mark;
       for (const auto& r : refs)
         if (r.name == g) {
@@ -304,9 +322,129 @@ class Compiler {
     FsmProgram::Transition out;
     out.to = state_index(t.to);
     out.hold = t.hold;
+    out.internal = t.internal;
     if (out.to < 0 && !t.to.empty())  // an empty target was reported by the parser
       d_.push_back(error_at(t.to_mark, "transition to undefined state '" + t.to + "'"));
     if (!t.when.empty() || t.when_mark.line > 0) out.guard = expression(t.when, t.when_mark, visible, "the guard of a transition in " + where);
+    out.actions = actions(t.actions, visible, "the do: of a transition in " + where);
+    return out;
+  }
+
+  // Vars are read by their bare name: one that is a component's, a bound name's or a Lua
+  // keyword could not be.
+  void check_vars() {
+    static const std::set<std::string> lua_keywords{"and", "break", "do", "else", "elseif", "end", "false", "for",
+                                                    "function", "goto", "if", "in", "local", "nil", "not", "or",
+                                                    "repeat", "return", "then", "true", "until", "while"};
+    for (const auto& vd : def_.vars) {
+      const std::string& n = vd.spec.name;
+      if (!is_identifier(n) || lua_keywords.count(n))
+        d_.push_back(error_at(vd.mark, "var '" + n + "' must be a Lua name (letters, digits and _, not a keyword)"));
+      else if (n == "params" || n == "state" || n == "state_time")
+        d_.push_back(error_at(vd.mark, "var '" + n + "' is reserved: every state machine binds params, state and state_time"));
+      else if (find(n))
+        d_.push_back(error_at(vd.mark, "var '" + n + "' is the name of a component: rename it"));
+    }
+  }
+
+  // Every var is in the bound table from the start, at its default, before the lua: block
+  // runs (which may read it but not assign it).
+  bool preset_vars() {
+    FsmProgram& p = *p_;
+    p.var_key_refs.assign(p.vars.size(), -1);
+    p.var_choice_refs.resize(p.vars.size());
+    for (std::size_t i = 0; i < p.vars.size(); ++i) p.var_choice_refs[i].assign(p.vars[i].choices.size(), -1);
+    std::string err;
+    const bool ok = p.lua->protect(
+        [&p](lua_State* L) {
+          luaL_checkstack(L, 8, nullptr);
+          lua_rawgeti(L, LUA_REGISTRYINDEX, p.lua->bound_ref());
+          for (std::size_t i = 0; i < p.vars.size(); ++i) {
+            const PortSpec& v = p.vars[i];
+            for (std::size_t c = 0; c < v.choices.size(); ++c) {
+              lua_pushlstring(L, v.choices[c].data(), v.choices[c].size());
+              p.var_choice_refs[i][c] = luaL_ref(L, LUA_REGISTRYINDEX);
+            }
+            lua_pushlstring(L, v.name.data(), v.name.size());
+            p.var_key_refs[i] = luaL_ref(L, LUA_REGISTRYINDEX);
+            lua_rawgeti(L, LUA_REGISTRYINDEX, p.var_key_refs[i]);
+            push_port(L, v, v.def, p.var_choice_refs[i]);
+            lua_rawset(L, -3);
+          }
+          lua_pop(L, 1);
+        },
+        err);
+    if (!ok) d_.push_back(error_at(def_.component_mark, "Lua: " + err + " (setting up the vars)"));
+    return ok;
+  }
+
+  void check_helper_writes() {
+    for (const auto& w : lua_global_writes(def_.lua)) {
+      SourceMark at = def_.lua_mark;
+      at.line += static_cast<int>(w.line);
+      at.col += static_cast<int>(w.column);
+      const bool var = p_->var_index(w.name) >= 0;
+      d_.push_back(error_at(at, "the lua: helper assigns the global '" + w.name +
+                                    "': guards, outputs and modulations are pure (" +
+                                    (var ? "'" + w.name + "' is a var: set it" : "declare it under vars: and set it") +
+                                    " in an on_enter, on_exit or do: action)"));
+    }
+  }
+
+  std::vector<FsmProgram::Action> actions(const std::vector<ActionDef>& defs, const std::set<std::string>& visible,
+                                          const std::string& where) {
+    std::vector<FsmProgram::Action> out;
+    for (const auto& a : defs) {
+      FsmProgram::Action act;
+      act.var = p_->var_index(a.var);
+      if (act.var < 0) {
+        if (!a.var.empty())
+          d_.push_back(error_at(a.var_mark, "set: of undeclared var '" + a.var + "' (vars: " + join(p_->vars) + ")"));
+        continue;
+      }
+      const PortSpec& v = p_->vars[static_cast<std::size_t>(act.var)];
+      const std::string target = "var '" + v.name + "'";
+      const std::string& text = a.to;
+      double number = 0;
+      const std::optional<bool> boolean = a.to_plain ? read_bool(text) : std::nullopt;
+      const bool is_number = a.to_plain && read_number(text, number) == NumberProblem::None;
+      const bool is_string = !text.empty() && (text[0] == '\'' || text[0] == '"');
+      auto wrong = [&](const char* what) {
+        d_.push_back(error_at(a.to_mark, target + " is " + std::string(v.type_name()) + ", not " + what));
+      };
+      if (v.type == PortType::Enum && v.choice_index(text) >= 0) {
+        act.constant = true;
+        act.value = v.choice_index(text);
+      } else if (v.type == PortType::Enum && is_identifier(text) && !globals_.count(text) && !find(text)) {
+        d_.push_back(error_at(a.to_mark, "'" + text + "' is not one of " + target + "'s values (" + join_choices(v) + ")"));
+        continue;
+      } else if (is_number) {
+        if (v.type != PortType::Number) {
+          wrong("a number");
+          continue;
+        }
+        if (number < v.min || number > v.max) {
+          d_.push_back(error_at(a.to_mark, "value " + v.format(number) + " is outside " + target + "'s range [" +
+                                               v.format(v.min) + ", " + v.format(v.max) + "]"));
+          continue;
+        }
+        act.constant = true;
+        act.value = number;
+      } else if (boolean) {
+        if (v.type != PortType::Bool) {
+          wrong("a bool");
+          continue;
+        }
+        act.constant = true;
+        act.value = *boolean ? 1 : 0;
+      } else if (is_string && v.type != PortType::Enum) {
+        wrong("a string");
+        continue;
+      } else {
+        act.expr = expression(text, a.to_mark, visible, where);
+      }
+      out.push_back(std::move(act));
+    }
     return out;
   }
 
@@ -418,8 +556,8 @@ class Compiler {
             preset(p.params_ref, p.param_key_refs[i]);
             for (std::size_t c = 0; c < p.params[i].choices.size(); ++c) p.param_choice_refs[i][c] = key_ref(p.params[i].choices[c]);
           }
-          p.state_key_ref = key_ref(p.outputs[p.outputs.size() - 2].name);  // "state"
-          p.state_time_key_ref = key_ref(p.outputs.back().name);          // "state_time"
+          p.state_key_ref = key_ref("state");
+          p.state_time_key_ref = key_ref("state_time");
           for (std::size_t i = 0; i < p.states.size(); ++i) p.state_name_refs[i] = key_ref(p.states[i].name);
           lua_settop(L, bound - 1);
         },
@@ -462,6 +600,33 @@ class Compiler {
 };
 
 }  // namespace
+
+// Allocates nothing (see FsmProgram::Binding): an enum is one of its pre-made strings, and a
+// value outside the choices is false, never nil (nil would remove the key from the table).
+void push_port(lua_State* L, const PortSpec& spec, double v, const std::vector<int>& choice_refs) {
+  switch (spec.type) {
+    case PortType::Number:
+      lua_pushnumber(L, v);
+      break;
+    case PortType::Bool:
+      lua_pushboolean(L, v != 0.0);
+      break;
+    case PortType::Enum: {
+      const auto i = static_cast<std::size_t>(v);
+      if (v >= 0 && i < choice_refs.size())
+        lua_rawgeti(L, LUA_REGISTRYINDEX, choice_refs[i]);
+      else
+        lua_pushboolean(L, 0);
+      break;
+    }
+  }
+}
+
+int FsmProgram::var_index(const std::string& name) const {
+  for (std::size_t i = 0; i < vars.size(); ++i)
+    if (vars[i].name == name) return static_cast<int>(i);
+  return -1;
+}
 
 int FsmProgram::state_index(const std::string& name) const {
   for (std::size_t i = 0; i < states.size(); ++i)

@@ -42,15 +42,25 @@ struct FsmProgram {
     bool restart = false;
     std::vector<Modulation> modulations;
   };
+  // `set: var, to: ...`: a constant (an enum var's choice) or an expression of the var's type.
+  struct Action {
+    int var = -1;
+    bool constant = false;
+    double value = 0;
+    Expr expr;
+  };
   struct Transition {
     int to = -1;
     Expr guard;
     double hold = 0;
+    std::vector<Action> actions;
+    bool internal = false;  // no target: the actions run, the state stays
   };
   struct State {
     std::string name;
     std::vector<Activation> activations;
     std::vector<Transition> transitions;
+    std::vector<Action> on_enter, on_exit;
   };
   // One output of another component that this file's expressions read.
   // Binding never allocates in Lua (so it needs no protected call on the control loop): every
@@ -69,7 +79,8 @@ struct FsmProgram {
   std::string component;
   double rate_hz = 10;
   std::vector<PortSpec> params;
-  std::vector<PortSpec> outputs;  // declared ones, then state, state_time
+  std::vector<PortSpec> vars;     // declared memory, read in Lua by its bare name
+  std::vector<PortSpec> outputs;  // declared ones, then state, state_time, then one per var ("var.NAME")
   std::vector<Expr> output_exprs;  // one per declared output
   std::vector<State> states;
   std::vector<Transition> any;
@@ -79,6 +90,8 @@ struct FsmProgram {
   std::vector<int> param_key_refs;
   std::vector<std::vector<int>> param_choice_refs;  // per param: its enum choices as Lua strings
   int state_key_ref = -1, state_time_key_ref = -1;
+  std::vector<int> var_key_refs;                  // each var's name, as a Lua string (a key of the bound table)
+  std::vector<std::vector<int>> var_choice_refs;  // per var: its enum choices as Lua strings
   std::vector<int> state_name_refs;  // each state's name as a Lua string
   // What the expressions read, so a step binds only that.
   bool reads_state = false, reads_state_time = false;
@@ -89,10 +102,15 @@ struct FsmProgram {
   std::set<std::string> looked_up;
 
   int state_index(const std::string& name) const;
+  int var_index(const std::string& name) const;
+  std::size_t declared_outputs() const { return output_exprs.size(); }
   // Resolves components and port indices by name in `engine`; false with diagnostics if one
   // is missing (the set checker makes that impossible for a checked set).
   bool link(Engine& engine, Diagnostics& diags);
 };
+
+// Pushes a port's value (or a var's) as the file's Lua sees it; allocates nothing.
+void push_port(lua_State* L, const PortSpec& spec, double v, const std::vector<int>& choice_refs);
 
 // Compiles a parsed file. Reports unknown components, inputs and outputs, values of the wrong
 // type or out of range, undefined states, Lua syntax errors, and expressions naming components

@@ -18,6 +18,12 @@ LuaSandbox& sandbox_of(lua_State* L) { return **static_cast<LuaSandbox**>(lua_ge
 
 // __newindex of the environment: a new global, unless it is a name the engine binds.
 int assign_global(lua_State* L) {
+  if (sandbox_of(L).sealed() && lua_type(L, 2) == LUA_TSTRING)
+    return luaL_error(L,
+                      "cannot assign '%s': guards, outputs and modulations are pure (declare it under vars: and "
+                      "set it in an on_enter, on_exit or do: action)",
+                      lua_tostring(L, 2));
+  if (sandbox_of(L).sealed()) return luaL_error(L, "cannot assign a global: guards, outputs and modulations are pure");
   if (lua_type(L, 2) == LUA_TSTRING) {
     lua_pushvalue(L, 2);
     if (lua_rawget(L, lua_upvalueindex(1)) != LUA_TNIL)
@@ -176,6 +182,32 @@ std::string LuaSandbox::run_chunk(std::string_view code, const std::string& file
   arm(limits_.wall_time);
   finish(lua_pcall(L_, 0, 0, 0), error);
   return error;
+}
+
+bool LuaSandbox::seal(std::string& error) {
+  const bool ok = protect(
+      [this](lua_State* L) {
+        luaL_checkstack(L, 8, nullptr);
+        lua_rawgeti(L, LUA_REGISTRYINDEX, env_ref_);
+        const int env = lua_gettop(L);
+        lua_rawgeti(L, LUA_REGISTRYINDEX, bound_ref_);
+        const int bound = lua_gettop(L);
+        for (lua_pushnil(L); lua_next(L, env) != 0;) {  // key, value
+          lua_pushvalue(L, -2);
+          lua_insert(L, -2);
+          lua_rawset(L, bound);  // key stays for next
+        }
+        for (lua_pushnil(L); lua_next(L, env) != 0;) {  // clearing existing fields while traversing is allowed
+          lua_pop(L, 1);
+          lua_pushvalue(L, -1);
+          lua_pushnil(L);
+          lua_rawset(L, env);
+        }
+        lua_settop(L, env - 1);
+      },
+      error);
+  sealed_ = ok;
+  return ok;
 }
 
 int LuaSandbox::compile_expression(std::string_view expr, const std::string& file, int line, std::string& error) {

@@ -52,6 +52,13 @@ class LuaSandbox {
   // file line numbers. Returns an empty string or the error message "line: message".
   std::string run_chunk(std::string_view code, const std::string& file, int line);
 
+  // Ends the load: the globals the lua: block defined move to the table behind the
+  // environment's __index (read as before) and the environment stays empty, so every later
+  // assignment to a global reaches __newindex and is refused -- guards, outputs and
+  // modulations are pure; memory is a declared var, changed only by actions.
+  bool seal(std::string& error);
+  bool sealed() const { return sealed_; }
+
   // Compiles `return expr` as a function of the environment; returns its registry ref or -1
   // with `error` set ("line: message").
   int compile_expression(std::string_view expr, const std::string& file, int line, std::string& error);
@@ -99,6 +106,7 @@ class LuaSandbox {
   int bound_ref_ = -1;
   int params_ref_ = -1;
   bool out_of_memory_ = false;
+  bool sealed_ = false;
   // The running call: hook firings left before the instruction limit, and its deadline
   // (started at the first check, so a call that never reaches one costs no clock reading).
   int hooks_left_ = 0;
