@@ -30,3 +30,6 @@ add_test(NAME schema_ajv_strict
   COMMAND sh -c "command -v node >/dev/null 2>&1 || { echo 'SKIPPED: node is not installed'; exit 77; }; exec node tests/schema/ajv_check.mjs"
   WORKING_DIRECTORY ${ACTIVA_SOURCE_DIR})
 set_tests_properties(schema_ajv_strict PROPERTIES SKIP_RETURN_CODE 77)
+
+# The shipped behaviours' unit tests (behaviors/*.test.yaml), as `activa test` runs them.
+add_test(NAME behavior_unit_tests COMMAND activa test behaviors WORKING_DIRECTORY ${ACTIVA_SOURCE_DIR})

@@ -40,8 +40,12 @@ function errors(text) {
   return validate(doc.toJS()) ? [] : validate.errors.map((e) => `${e.instancePath} ${e.message}`);
 }
 
-const yamlFiles = (dir) =>
-  fs.readdirSync(path.join(root, dir)).filter((f) => f.endsWith(".yaml")).sort().map((f) => path.join(dir, f));
+// Behaviour files; their unit tests (*.test.yaml) beside them have a schema of their own.
+const yamlFiles = (dir, tests = false) =>
+  fs.readdirSync(path.join(root, dir))
+    .filter((f) => f.endsWith(".yaml") && f.endsWith(".test.yaml") === tests)
+    .sort()
+    .map((f) => path.join(dir, f));
 
 const good = [
   ...yamlFiles("behaviors"),
@@ -72,6 +76,38 @@ const bad = [...structural.map((f) => [f, fs.readFileSync(path.join(root, f), "u
 for (const [name, text] of bad) {
   if (errors(text).length === 0) fail(`${name} is rejected by activa check but the schema accepts it`);
   else console.log("ok   refuses " + name);
+}
+
+// Behaviour tests (issue 17): the shipped ones pass their schema in strict mode, broken ones fail it.
+const testSchema = JSON.parse(fs.readFileSync(path.join(root, "schemas/behavior-test.schema.json"), "utf8"));
+let validateTest;
+try {
+  validateTest = new Ajv({ strict: true, allErrors: true }).compile(testSchema);
+  console.log("ok   the test schema compiles in strict mode");
+} catch (e) {
+  fail("the test schema does not compile in strict mode: " + e.message);
+}
+if (validateTest) {
+  const testErrors = (text) => {
+    const doc = YAML.parseDocument(text, { uniqueKeys: true });
+    if (doc.errors.length) return doc.errors.map((e) => e.message);
+    return validateTest(doc.toJS()) ? [] : validateTest.errors.map((e) => `${e.instancePath} ${e.message}`);
+  };
+  for (const f of yamlFiles("behaviors", true)) {
+    const e = testErrors(fs.readFileSync(path.join(root, f), "utf8"));
+    if (e.length) fail(`${f} is valid but the test schema refuses it: ${e.join("; ")}`);
+    else console.log("ok   accepts " + f);
+  }
+  const badTests = {
+    "no cases": "behavior: x.yaml\n",
+    "an expectation without at": "cases:\n  - name: a\n    expect:\n      - {state: A}\n",
+    "an unknown key in an expectation": "cases:\n  - name: a\n    expect:\n      - {at: 1, stat: A}\n",
+    "a stub time beyond an hour": "cases:\n  - name: a\n    stubs: [{at: 4000, C: {x: 1}}]\n    expect: [{at: 1}]\n",
+  };
+  for (const [name, text] of Object.entries(badTests)) {
+    if (testErrors(text).length === 0) fail(`a test file with ${name} is accepted by the test schema`);
+    else console.log("ok   the test schema refuses " + name);
+  }
 }
 
 console.log(failures ? `${failures} failure(s)` : "all passed");

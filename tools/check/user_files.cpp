@@ -8,6 +8,8 @@
 #include "engine/files/user_file.hpp"
 #include "engine/files/yaml_reader.hpp"
 #include "engine/language/behavior_check.hpp"
+#include "engine/language/behavior_test.hpp"
+#include "engine/language/catalogue.hpp"
 #include "platform/field_config.hpp"
 #include "platform/gamecontroller/player_config.hpp"
 #include "platform/movement_file.hpp"
@@ -27,6 +29,7 @@ const std::vector<std::pair<std::string, FileKind>>& kinds() {
   static const std::vector<std::pair<std::string, FileKind>> k = {
       {"auto", FileKind::Auto},
       {"behavior", FileKind::Behavior},
+      {"behavior-test", FileKind::BehaviorTest},
       {"movement", FileKind::Movement},
       {"scenario", FileKind::Scenario},
       {"calibration", FileKind::Calibration},
@@ -97,6 +100,7 @@ const std::vector<std::string>& file_kind_names() {
 
 FileKind kind_of(const std::string& path, const std::string& text) {
   if (fs::path(path).extension() == ".mov") return FileKind::Movement;
+  if (is_behavior_test_file(path)) return FileKind::BehaviorTest;
   const Result<YAML::Node> doc = parse_yaml(text, path);
   if (!doc.value || !doc.value->IsMap()) return FileKind::Auto;
   const YAML::Node& root = *doc.value;
@@ -104,6 +108,7 @@ FileKind kind_of(const std::string& path, const std::string& text) {
     return std::any_of(keys.begin(), keys.end(), [&](const char* k) { return static_cast<bool>(root[k]); });
   };
   if (any({"component", "states", "initial"})) return FileKind::Behavior;
+  if (any({"cases"})) return FileKind::BehaviorTest;
   if (any({"regions"})) return FileKind::Annotations;
   if (any({"classes", "detector"})) return FileKind::Calibration;
   if (any({"body", "cameras", "joints", "standing_posture"})) return FileKind::RobotConfig;
@@ -153,6 +158,7 @@ CheckReport check_user_files(const std::vector<std::string>& paths, FileKind kin
         break;
       }
       case FileKind::Behavior: behaviours.push_back({f, t}); break;
+      case FileKind::BehaviorTest: found = check_behavior_test(t, f, Catalogue::registered(), false).diagnostics; break;
       case FileKind::Movement: found = check_movement(t, f); break;
       case FileKind::Scenario: found = check_scenario(t, f); break;
       case FileKind::Calibration: found = perception::parse_calibration(t, f).diagnostics; break;

@@ -13,7 +13,7 @@
 
 namespace activa::tools {
 
-enum class FileKind { Auto, Behavior, Movement, Scenario, Calibration, Annotations, RobotConfig, FieldConfig, SimConfig, PlayerConfig };
+enum class FileKind { Auto, Behavior, BehaviorTest, Movement, Scenario, Calibration, Annotations, RobotConfig, FieldConfig, SimConfig, PlayerConfig };
 
 // "auto", "behavior", "movement", "scenario", "calibration", "annotations", "robot", "field", "sim", "player".
 std::optional<FileKind> parse_file_kind(std::string_view name);

@@ -94,7 +94,7 @@ std::vector<BehaviorFileInfo> BehaviorStore::list() const {
     const std::string n = e.path().filename().string();
     std::string why;
     if (!plain_name(n) || !resolve(n, why)) continue;
-    if (!e.is_regular_file(ec)) continue;
+    if (!e.is_regular_file(ec) || is_behavior_test_file(n)) continue;  // unit tests beside the behaviours
     out.push_back({n, e.file_size(ec), static_cast<int>(version_files(n).size())});
   }
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.name < b.name; });

@@ -21,6 +21,9 @@ void RunLog::attach(EngineHost& host) {
       if (c.outputs()[i].name != "state") outputs[c.outputs()[i].name] = c.outputs()[i].format(c.output(static_cast<int>(i)));
     log_->log("transition", {{"component", c.name()}, {"from", from}, {"to", to}, {"outputs", outputs}});
   };
+  events_.on_var = [this](const Component& c, const std::string& var, const std::string& value) {
+    if (log_) log_->log("var", {{"component", c.name()}, {"var", var}, {"value", value}});
+  };
   events_.on_diagnostic = [this](const Diagnostic& d) {
     std::fprintf(stderr, "%s\n", d.str().c_str());
     diagnostics_.push_back(d);

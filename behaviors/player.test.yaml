@@ -1,0 +1,93 @@
+# yaml-language-server: $schema=../schemas/behavior-test.schema.json
+# Player (paper 5.7): the kick is chosen from where SearchNet saw the net (Fig. 31) -- ahead: a
+# front kick with the leg on the ball's side; at an angle: diagonal; to the side: lateral, with
+# the leg on the net's side. Fallen: the get-up for the side it lies on.
+cases:
+  - name: the net ahead gives a front kick
+    params: {orbit_up_to_deg: 0}  # no walking round the ball: kick from here
+    stubs:
+      - {at: 0, Perception: {ball_visible: true, ball_ground_valid: true, ball_distance: 0.2, ball_ground_y: 0.03}}
+      - {at: 1, SearchNet: {complete: true, net_found: true, net_pan_deg: 8}}
+    expect:
+      - at: 0.15
+        state: Approach
+        active: {Inertial: {}, Perception: {stimulus: ball}, FollowBall: {}}
+      - at: 0.5
+        state: SeekNet
+        active: {Inertial: {}, SearchNet: {goal: blue}}
+      - at: 1.05
+        state: Kick
+        vars: {chosen: kick_front_left}
+        outputs: {kick: kick_front_left}
+        active: {Inertial: {}, Perception: {}, FaceBall: {}, FixMove: {movement: kick_front_left}}
+  - name: the net at an angle gives a diagonal kick
+    params: {orbit_up_to_deg: 0}
+    stubs:
+      - {at: 0, Perception: {ball_visible: true, ball_ground_valid: true, ball_distance: 0.2}}
+      - {at: 1, SearchNet: {complete: true, net_found: true, net_pan_deg: -40}}
+    expect:
+      - at: 1.05
+        state: Kick
+        vars: {chosen: kick_diagonal_right}
+        active: {Inertial: {}, Perception: {}, FaceBall: {}, FixMove: {movement: kick_diagonal_right}}
+  - name: the net to the side gives a lateral kick
+    params: {orbit_up_to_deg: 0}
+    stubs:
+      - {at: 0, Perception: {ball_visible: true, ball_ground_valid: true, ball_distance: 0.2}}
+      - {at: 1, SearchNet: {complete: true, net_found: true, net_pan_deg: 80}}
+    expect:
+      - at: 1.05
+        state: Kick
+        vars: {chosen: kick_lateral_left}
+        outputs: {kick: kick_lateral_left}
+  - name: the net at an angle is first walked round, towards it, twice at most
+    stubs:
+      - {at: 0, Perception: {ball_visible: true, ball_ground_valid: true, ball_distance: 0.2}}
+      - {at: 1, SearchNet: {complete: true, net_found: true, net_pan_deg: 40}}
+    expect:
+      - at: 1.05
+        state: Orbit
+        vars: {orbit_pan: 40, orbits: 1}
+        active: {Inertial: {}, Perception: {}, FaceBall: {}, Orbit: {direction: 1, radius_m: 0.25}}
+      # math.rad(40) / 0.2 = 3.5 s of orbit, then SeekNet again and a second orbit
+      - at: 4.65
+        state: Orbit
+        vars: {orbits: 2}
+      - at: 8.25
+        state: Kick
+        vars: {orbits: 2, chosen: kick_diagonal_left}
+  - name: the search turns the way the ball was last seen
+    stubs:
+      - {at: 0.5, Perception: {ball_visible: true, ball_ground_valid: true, ball_distance: 1, ball_bearing_deg: -30}}
+      - {at: 1.5, Perception: {ball_visible: false, ball_age: 2}}
+    expect:
+      - at: 0.05
+        state: LookForBall
+        vars: {last_bearing: 1}
+        active: {Inertial: {}, Perception: {}, SearchBall: {turn: 1}}
+      - at: 1.45
+        state: Approach
+        vars: {last_bearing: -30}
+        outputs: {last_ball_bearing_deg: -30}
+      - at: 1.55
+        state: LookForBall
+        active: {Inertial: {}, Perception: {}, SearchBall: {turn: -1}}
+  - name: fallen on its front, it gets up with getup_front and looks for the ball again
+    stubs:
+      - {at: 1, Inertial: {fallen: true, fallen_front: true}}
+      - {at: 3, Inertial: {fallen: false}, FixMove: {done: true}}
+    expect:
+      - at: 1.25
+        state: LookForBall
+      - at: 1.35
+        state: Fallen
+        active: {Inertial: {}, FixMove: {movement: getup_front}}
+      - at: 3.05
+        state: LookForBall
+  - name: fallen on its back, getup_back
+    stubs:
+      - {at: 0, Inertial: {fallen: true, fallen_front: false}}
+    expect:
+      - at: 0.35
+        state: Fallen
+        active: {Inertial: {}, FixMove: {movement: getup_back}}
