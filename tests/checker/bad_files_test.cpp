@@ -38,7 +38,7 @@ const std::vector<BadCase>& cases() {
       {{"malformed.yaml"}, "malformed.yaml:6:1", "error", "end of map flow not found", 1},
       {{"schema_violation.yaml"}, "schema_violation.yaml:3:10", "error", "rate_hz must be a number, not a string ('fast')", 1},
       {{"unknown_key.yaml"}, "unknown_key.yaml:3:1", "error",
-       "unknown key 'ouputs' (expected component, rate_hz, params, outputs, lua, initial, any, states, doc)", 1},
+       "unknown key 'ouputs' (expected component, rate_hz, params, vars, outputs, lua, initial, any, states, doc)", 1},
       {{"several_errors.yaml"}, "several_errors.yaml:8:16", "error", "value 5 is outside CheckMotor.speed's range [-1, 1]", 3},
   };
   return c;

@@ -90,8 +90,8 @@ TEST(Schema, MissingKeysSayWhatTheyAreFor) {
 TEST(Schema, EveryUnknownKeyOfAMappingIsReportedAtTheKey) {
   const Diagnostics d = schema_of(head + "states:\n  A:\n    activte: {}\n    transition: []\n");
   ASSERT_EQ(d.size(), 2u) << to_text(d);
-  EXPECT_EQ(d[0].str(), "s.yaml:5:5: error: unknown key 'activte' in states.A (expected activate, transitions, doc)");
-  EXPECT_EQ(d[1].str(), "s.yaml:6:5: error: unknown key 'transition' in states.A (expected activate, transitions, doc)");
+  EXPECT_EQ(d[0].str(), "s.yaml:5:5: error: unknown key 'activte' in states.A (expected activate, transitions, on_enter, on_exit, doc)");
+  EXPECT_EQ(d[1].str(), "s.yaml:6:5: error: unknown key 'transition' in states.A (expected activate, transitions, on_enter, on_exit, doc)");
 }
 
 TEST(Schema, PositionsCountFromTheModelineComment) {

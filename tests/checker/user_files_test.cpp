@@ -207,3 +207,27 @@ TEST(UserFiles, JsonOutputIsValidWhateverTheBytes) {
 
 }  // namespace
 }  // namespace activa::test
+
+namespace activa::test {
+namespace {
+
+// A behaviour's unit tests (issue 17): known by their name, checked against the behaviour they
+// test without running it; a stub of an output that does not exist is an error at its key.
+TEST(UserFiles, ABehaviourTestFileIsCheckedAgainstItsBehaviour) {
+  TempDir dir;
+  dir.write("look.yaml", "component: Look\ninitial: A\nstates:\n  A:\n    activate: {Perception: {}}\n");
+  const std::string test = dir.write("look.test.yaml",
+                                     "cases:\n  - name: a\n    stubs: [{at: 0, Perception: {ball_seen: true}}]\n"
+                                     "    expect: [{at: 1, state: A}]\n");
+  const auto r = check_user_files({dir.path()});
+  EXPECT_EQ(r.files, 2u);
+  ASSERT_EQ(r.diagnostics.size(), 1u) << to_text(r.diagnostics);
+  EXPECT_EQ(from_name(r.diagnostics.front(), test).substr(0, 75),
+            "look.test.yaml:3:34: error: Perception has no output 'ball_seen' (outputs: ");
+  dir.write("look.test.yaml", "cases:\n  - name: a\n    expect: [{at: 1, state: A}]\n");
+  EXPECT_TRUE(check_user_files({dir.path()}).diagnostics.empty());
+  EXPECT_TRUE(check_user_files({test}, FileKind::BehaviorTest).diagnostics.empty());
+}
+
+}  // namespace
+}  // namespace activa::test

@@ -28,10 +28,12 @@ TEST(ManagerFiles, ListAndRead) {
   const json list = m.get("/api/v1/behaviors");
   std::vector<std::string> names;
   for (const auto& f : list["files"]) names.push_back(f["name"]);
-  // Every .yaml of the folder, sorted, and nothing else (not the .versions folder).
+  // Every behaviour of the folder, sorted, and nothing else (not the .versions folder, not the
+  // behaviours' unit tests beside them).
   std::vector<std::string> in_folder;
   for (const auto& e : std::filesystem::directory_iterator(m.behaviors))
-    if (e.path().extension() == ".yaml") in_folder.push_back(e.path().filename().string());
+    if (e.path().extension() == ".yaml" && !is_behavior_test_file(e.path().string()))
+      in_folder.push_back(e.path().filename().string());
   std::sort(in_folder.begin(), in_folder.end());
   ASSERT_GE(in_folder.size(), 5u);
   EXPECT_EQ(names, in_folder);
