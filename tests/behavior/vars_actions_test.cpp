@@ -77,7 +77,7 @@ TEST_F(Vars, ActionsRunOnceInOrderAtTheTransition) {
   EXPECT_TRUE(reported.empty()) << reported.front();
 }
 
-TEST_F(Vars, AVarIsKeptAcrossAReloadByNameAndType) {
+TEST_F(Vars, ReloadKeepsAVarByNameAndType) {
   dir.write("counter.yaml", kCounter);
   load();
   FsmComponent& c = fsm("Counter");
