@@ -133,7 +133,9 @@ class Parser {
     return v;
   }
 
-  PortSpec port(const std::string& name, const YAML::Node& n, bool is_param, std::string* expr, SourceMark* expr_mark) {
+  // `kind`: what a param-like port is called in messages ("parameter", "var").
+  PortSpec port(const std::string& name, const YAML::Node& n, bool is_param, std::string* expr, SourceMark* expr_mark,
+                const std::string& kind = "parameter") {
     PortSpec p;
     p.name = name;
     if (!is_param && n.IsScalar()) {  // shorthand output: a Lua expression giving a number
@@ -143,7 +145,8 @@ class Parser {
       return p;
     }
     std::string type = "number";
-    each(n, is_param ? "a parameter" : "an output", [&](const std::string& k, const YAML::Node& kn, const YAML::Node& v) {
+    const std::string a_kind = "a " + kind;
+    each(n, is_param ? a_kind.c_str() : "an output", [&](const std::string& k, const YAML::Node& kn, const YAML::Node& v) {
       if (k == "type") {
         string_of(v, "type", type);
         if (type != "number" && type != "bool" && type != "enum") error(v, "type must be number, bool or enum");
@@ -170,7 +173,7 @@ class Parser {
         string_of(v, "value", *expr);
         *expr_mark = text_mark(v);
       } else {
-        error(kn, "unknown key '" + k + "' in " + (is_param ? "parameter" : "output") + " '" + name + "'");
+        error(kn, "unknown key '" + k + "' in " + (is_param ? kind : std::string("output")) + " '" + name + "'");
       }
     });
     p.type = type == "bool" ? PortType::Bool : type == "enum" ? PortType::Enum : PortType::Number;
@@ -366,7 +369,7 @@ class Parser {
         });
       } else if (k == "vars") {
         each(v, "vars", [&](const std::string& name, const YAML::Node& vk, const YAML::Node& vv) {
-          b.vars.push_back({port(name, vv, true, nullptr, nullptr), mark(vk)});
+          b.vars.push_back({port(name, vv, true, nullptr, nullptr, "var"), mark(vk)});
         });
       } else if (k == "outputs") {
         each(v, "outputs", [&](const std::string& name, const YAML::Node& ok, const YAML::Node& ov) {
