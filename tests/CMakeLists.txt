@@ -33,3 +33,10 @@ set_tests_properties(schema_ajv_strict PROPERTIES SKIP_RETURN_CODE 77)
 
 # The shipped behaviours' unit tests (behaviors/*.test.yaml), as `activa test` runs them.
 add_test(NAME behavior_unit_tests COMMAND activa test behaviors WORKING_DIRECTORY ${ACTIVA_SOURCE_DIR})
+
+# The schema `activa schema` writes (the engine's components, inputs and each file's states), as
+# an editor sees it: ajv in strict mode accepts the shipped behaviours and flags unknown names.
+add_test(NAME schema_engine_ajv_strict
+  COMMAND sh -c "command -v node >/dev/null 2>&1 || { echo 'SKIPPED: node is not installed'; exit 77; }; $<TARGET_FILE:activa> schema --out ${CMAKE_BINARY_DIR}/behavior.engine.schema.json && exec node tests/schema/ajv_engine_check.mjs ${CMAKE_BINARY_DIR}/behavior.engine.schema.json"
+  WORKING_DIRECTORY ${ACTIVA_SOURCE_DIR})
+set_tests_properties(schema_engine_ajv_strict PROPERTIES SKIP_RETURN_CODE 77)
