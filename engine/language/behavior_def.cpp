@@ -133,7 +133,9 @@ class Parser {
     return v;
   }
 
-  PortSpec port(const std::string& name, const YAML::Node& n, bool is_param, std::string* expr, SourceMark* expr_mark) {
+  // `kind`: what a param-like port is called in messages ("parameter", "var").
+  PortSpec port(const std::string& name, const YAML::Node& n, bool is_param, std::string* expr, SourceMark* expr_mark,
+                const std::string& kind = "parameter") {
     PortSpec p;
     p.name = name;
     if (!is_param && n.IsScalar()) {  // shorthand output: a Lua expression giving a number
@@ -143,7 +145,8 @@ class Parser {
       return p;
     }
     std::string type = "number";
-    each(n, is_param ? "a parameter" : "an output", [&](const std::string& k, const YAML::Node& kn, const YAML::Node& v) {
+    const std::string a_kind = "a " + kind;
+    each(n, is_param ? a_kind.c_str() : "an output", [&](const std::string& k, const YAML::Node& kn, const YAML::Node& v) {
       if (k == "type") {
         string_of(v, "type", type);
         if (type != "number" && type != "bool" && type != "enum") error(v, "type must be number, bool or enum");
@@ -170,7 +173,7 @@ class Parser {
         string_of(v, "value", *expr);
         *expr_mark = text_mark(v);
       } else {
-        error(kn, "unknown key '" + k + "' in " + (is_param ? "parameter" : "output") + " '" + name + "'");
+        error(kn, "unknown key '" + k + "' in " + (is_param ? kind : std::string("output")) + " '" + name + "'");
       }
     });
     p.type = type == "bool" ? PortType::Bool : type == "enum" ? PortType::Enum : PortType::Number;
@@ -204,6 +207,40 @@ class Parser {
     return p;
   }
 
+  // A list of {set: VAR, to: "lua expression"}, run in order.
+  std::vector<ActionDef> actions(const YAML::Node& n, const char* what) {
+    std::vector<ActionDef> out;
+    if (!n.IsSequence()) {
+      if (!n.IsNull()) error(n, std::string(what) + " must be a list of {set: <var>, to: <Lua expression>} (run in order)");
+      return out;
+    }
+    for (const auto& an : n) {
+      ActionDef a;
+      a.mark = mark(an);
+      bool has_set = false, has_to = false;
+      if (!an.IsMap()) {
+        error(an, std::string("an action in ") + what + " is {set: <var>, to: <Lua expression>}");
+        continue;
+      }
+      each(an, "an action", [&](const std::string& k, const YAML::Node& kn, const YAML::Node& v) {
+        if (k == "set") {
+          has_set = name_of(v, "set", a.var);
+          a.var_mark = mark(v);
+        } else if (k == "to") {
+          has_to = string_of(v, "to", a.to);
+          a.to_mark = text_mark(v);
+          a.to_plain = is_plain(v);
+        } else {
+          error(kn, "unknown key '" + k + "' in an action (expected set, to)");
+        }
+      });
+      if (!has_set) error(an, "an action needs set: <var>");
+      if (!has_to) error(an, "an action needs to: <Lua expression>");
+      out.push_back(std::move(a));
+    }
+    return out;
+  }
+
   TransitionDef transition(const YAML::Node& n) {
     TransitionDef t;
     t.mark = mark(n);
@@ -219,12 +256,15 @@ class Parser {
       } else if (k == "for") {
         if (number_of(v, "for", t.hold) && (t.hold < 0 || t.hold > limits::kMaxHoldSeconds))
           error(v, "for: must be between 0 and " + number_text_of(limits::kMaxHoldSeconds) + " seconds");
+      } else if (k == "do") {
+        t.actions = actions(v, "do");
       } else {
-        error(kn, "unknown key '" + k + "' in a transition (expected to, when, for)");
+        error(kn, "unknown key '" + k + "' in a transition (expected to, when, for, do)");
       }
     });
     if (!n.IsMap()) return t;  // each() reported it
-    if (!has_to) error(n, "transition needs to: <state>");
+    t.internal = !has_to && n["do"];
+    if (!has_to && !t.internal) error(n, "transition needs to: <state> (or only do: <actions>, an internal transition)");
     if (!has_when) error(n, "transition needs when: <Lua guard>");
     return t;
   }
@@ -278,9 +318,14 @@ class Parser {
         });
       } else if (k == "transitions") {
         s.transitions = transitions(v);
+      } else if (k == "on_enter") {
+        s.on_enter = actions(v, "on_enter");
+      } else if (k == "on_exit") {
+        s.on_exit = actions(v, "on_exit");
       } else if (k == "doc") {
       } else {
-        error(kn, "unknown key '" + k + "' in state '" + name + "' (expected activate, transitions, doc)");
+        error(kn, "unknown key '" + k + "' in state '" + name +
+                      "' (expected activate, transitions, on_enter, on_exit, doc)");
       }
     });
     return s;
@@ -322,6 +367,10 @@ class Parser {
         each(v, "params", [&](const std::string& name, const YAML::Node& pk, const YAML::Node& pv) {
           b.params.push_back({port(name, pv, true, nullptr, nullptr), mark(pk)});
         });
+      } else if (k == "vars") {
+        each(v, "vars", [&](const std::string& name, const YAML::Node& vk, const YAML::Node& vv) {
+          b.vars.push_back({port(name, vv, true, nullptr, nullptr, "var"), mark(vk)});
+        });
       } else if (k == "outputs") {
         each(v, "outputs", [&](const std::string& name, const YAML::Node& ok, const YAML::Node& ov) {
           OutputDef o;
@@ -348,7 +397,7 @@ class Parser {
         if (b.states.empty() && (v.IsMap() || v.IsNull())) error(kn, "a state machine needs at least one state");
       } else if (k == "doc") {
       } else {
-        error(kn, "unknown key '" + k + "' (expected component, rate_hz, params, outputs, lua, initial, any, states, doc)");
+        error(kn, "unknown key '" + k + "' (expected component, rate_hz, params, vars, outputs, lua, initial, any, states, doc)");
       }
     });
     const SourceMark top{file_, 1, 1};
