@@ -1,10 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "timing.hpp"
 
 #include <yaml-cpp/yaml.h>
 
-#include <chrono>
 
 #include "primitives/vision/colour_table.hpp"
 #include "synthetic_image.hpp"
@@ -116,18 +114,6 @@ TEST(ColourTable, SimCalibrationMatchesThePlatformColours) {
       EXPECT_TRUE(c == ColourClass::None || c == ColourClass::White) << key << " gain " << gain << " -> " << name(c);
     }
   }
-}
-
-TEST(ColourTable, BuildsWithinFiftyMilliseconds) {
-  ACTIVA_SKIP_UNLESS_TIMING_BUILD();
-  auto cal = load_calibration_file(testing::sim_calibration());
-  ASSERT_TRUE(cal);
-  ColourTable t;
-  t.build(*cal);  // warm the buffers
-  const auto t0 = std::chrono::steady_clock::now();
-  t.build(*cal);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(ms, 50.0);
 }
 
 }  // namespace

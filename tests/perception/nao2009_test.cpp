@@ -4,9 +4,7 @@
 // targets); eval figures are printed for the report and never used to tune anything.
 #include <gtest/gtest.h>
 
-#include "timing.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <filesystem>
@@ -150,15 +148,6 @@ TEST_F(Nao2009, CalibrationFileIsReproducibleFromTheDevAnnotations) {
       EXPECT_LT(std::stoi(line.substr(p + 10, 3)), 44) << line;
     }
   }
-}
-
-TEST_F(Nao2009, OneFrameTakesLessThanHalfAMillisecond) {
-  ACTIVA_SKIP_UNLESS_TIMING_BUILD();
-  run("bh2009_img000");
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < 50; ++i) vision.process(image->yuyv.data(), image->yuyv.size(), 640, 240, Stimulus::Ball);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 50;
-  EXPECT_LT(ms, 0.5 * 4);  // loose here (shared machine, any build type); the bench measures it properly
 }
 
 }  // namespace
