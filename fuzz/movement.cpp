@@ -1,6 +1,7 @@
 // Fuzz target: a movement file (the paper's format: name, joints, angles, times) parsed
 // against the default robot's joint table; a parsed sequence is measured, classified as a
 // get-up or not, formatted back and parsed again.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -22,7 +23,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!m.ok()) return 0;
   (void)m->duration();
   (void)sim::getup_sides(*m, robot);
-  // What was read is written back in the same format, and reads again.
-  if (!parse_movement(format_movement(*m), "again.motion", robot.joints).ok()) __builtin_trap();
+  // What was read is written back in the same format, and reads again as the same movement.
+  const auto again = parse_movement(format_movement(*m), "again.motion", robot.joints);
+  if (!again.ok() || again->joints != m->joints || again->times != m->times) __builtin_trap();
+  for (std::size_t j = 0; j < m->angles.size(); ++j) {
+    if (again->angles[j].size() != m->angles[j].size()) __builtin_trap();
+    for (std::size_t k = 0; k < m->angles[j].size(); ++k) {
+      if (std::abs(again->angles[j][k] - m->angles[j][k]) > 1e-12) __builtin_trap();
+    }
+  }
   return 0;
 }

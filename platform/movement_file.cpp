@@ -1,6 +1,6 @@
 #include "platform/movement_file.hpp"
 
-#include <iomanip>
+#include <charconv>
 #include <set>
 #include <sstream>
 
@@ -184,17 +184,41 @@ Result<JointSequence> load_movement(const std::string& path, const Robot& robot)
   return load_user_file(path, [&](const std::string& text, const std::string& file) { return parse_movement(text, file, robot); });
 }
 
+namespace {
+
+// `v` with the fewest decimals whose value through `back` (the parser's conversion) is exactly
+// `target`, the value held in memory, so that a written file says what a person would type (30,
+// 0.5) and yet parses to the same movement: rounding to fixed decimals turned a time of 4e-8 s
+// into 0, which the parser then refuses, and an angle at a joint's limit into one just outside it.
+template <class Back>
+std::string exact_text(double v, Back back, double target) {
+  if (v == 0.0) v = 0.0;  // no "-0" in a file
+  char buf[64];
+  for (int decimals = 0; decimals <= 12; ++decimals) {
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+    double again = 0;
+    if (r.ec == std::errc() && std::from_chars(buf, r.ptr, again).ec == std::errc() && back(again) == target) {
+      return {buf, r.ptr};
+    }
+  }
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest that reads back as v, e.g. 4e-14
+  return {buf, r.ptr};
+}
+
+}  // namespace
+
 std::string format_movement(const JointSequence& seq) {
   std::ostringstream o;
   o << seq.name << "\n";
   for (std::size_t j = 0; j < seq.joints.size(); ++j) o << (j ? " " : "") << seq.joints[j];
-  o << "\n" << std::fixed;
+  o << "\n";
   for (const auto& a : seq.angles) {
-    for (std::size_t k = 0; k < a.size(); ++k) o << (k ? " " : "") << std::setprecision(1) << degrees(a[k]);
+    for (std::size_t k = 0; k < a.size(); ++k) o << (k ? " " : "") << exact_text(degrees(a[k]), radians, a[k]);
     o << "\n";
   }
+  const auto same = [](double t) { return t; };
   for (const auto& t : seq.times) {
-    for (std::size_t k = 0; k < t.size(); ++k) o << (k ? " " : "") << std::setprecision(3) << t[k];
+    for (std::size_t k = 0; k < t.size(); ++k) o << (k ? " " : "") << exact_text(t[k], same, t[k]);
     o << "\n";
   }
   return o.str();

@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 
+#include "platform/angles.hpp"
 #include "platform/movement_file.hpp"
 #include "sim_fixture.hpp"
 
@@ -105,6 +108,24 @@ TEST(MovementFile, AllShippedMotionsParseAndRoundTrip) {
     ++n;
   }
   EXPECT_EQ(n, 8);
+}
+
+// Found by fuzz_movement: fixed decimals wrote a time of 4e-8 s as 0.000, which the parser refuses.
+TEST(MovementFile, WritesWhatReadsBackToTheSameValues) {
+  const JointTable joints = default_setup().robot.joints;
+  const double limit = degrees(joints.at("HeadYaw").max);
+  std::ostringstream text;
+  text << std::setprecision(17) << "m\nHeadYaw\n30 -0 " << limit << "\n0.00000004 0.5 1.2345678\n";
+  const Result<JointSequence> p = parse_movement(text.str(), "m.mov", joints);
+  ASSERT_TRUE(p.ok()) << p.message();
+  const std::string written = format_movement(*p.value);
+  const Result<JointSequence> again = parse_movement(written, "again.mov", joints);
+  ASSERT_TRUE(again.ok()) << again.message() << "\n" << written;
+  EXPECT_EQ(again.value->times, p.value->times);
+  EXPECT_EQ(again.value->angles, p.value->angles);
+  // Still what a person would write where that is exact.
+  EXPECT_NE(written.find("\n30 0 "), std::string::npos) << written;
+  EXPECT_NE(written.find("0.00000004 0.5 1.2345678\n"), std::string::npos) << written;
 }
 
 TEST(MovementFile, ParsesAgainstARobot) {
