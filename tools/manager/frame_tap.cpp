@@ -14,7 +14,9 @@ std::size_t slot_of(platform::CameraId c) { return c == platform::CameraId::Top 
 
 FrameTap::FrameTap() {
   observer_.on_frame = [this](const platform::Frame& f, const perception::Vision& vision) {
-    if (!watching() || f.seq == last_seq_) return;
+    // A frame capture() copied bare is copied again now that Perception has drawn on it
+    // (Perception at its own rate may process a frame a cycle after it arrived).
+    if (!watching() || (f.seq == last_seq_ && last_has_overlay_)) return;
     scratch_.frame = f;  // vector assignment: the storage is reused once it has the size
     scratch_.overlay.copy_from(vision);
     scratch_.has_overlay = true;
@@ -24,6 +26,7 @@ FrameTap::FrameTap() {
     if (!lock.owns_lock()) return;  // the next frame will do
     std::swap(slots_[slot_of(f.camera)], scratch_);
     last_seq_ = f.seq;
+    last_has_overlay_ = true;
     lock.unlock();
     copied_.notify_all();
   };
@@ -45,6 +48,7 @@ void FrameTap::capture(const platform::Robot& robot) {
   if (!lock.owns_lock()) return;
   std::swap(slots_[slot_of(f->camera)], scratch_);
   last_seq_ = f->seq;
+  last_has_overlay_ = false;
   lock.unlock();
   copied_.notify_all();
 }

@@ -62,6 +62,7 @@ class FrameTap {
   perception::PerceptionObserver observer_;
   std::atomic<double> watch_until_{0};  // steady clock seconds
   std::uint64_t last_seq_ = 0;          // loop only
+  bool last_has_overlay_ = false;       // loop only: whether last_seq_ was copied with its overlay
   Slot scratch_;                        // loop only: filled, then swapped in under try_lock
   mutable std::mutex mutex_;
   std::condition_variable copied_;
