@@ -5,40 +5,11 @@
 // Run by ctest (tests/schema/CMakeLists.txt); exit 0 pass, 1 fail, 77 skipped.
 import fs from "node:fs";
 import path from "node:path";
-import { fileURLToPath } from "node:url";
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
-let Ajv, YAML;
-try {
-  Ajv = (await import("ajv")).default;
-  YAML = await import("yaml");
-} catch {
-  console.log("SKIPPED: ajv and yaml are not installed (bash tools/install-deps.sh runs npm ci in tests/schema)");
-  process.exit(77);
-}
+import { fail, finish, ok, read, root, strictChecker } from "./ajv_support.mjs";
 
-let failures = 0;
-const fail = (msg) => {
-  console.log("FAIL " + msg);
-  failures++;
-};
-
-const schema = JSON.parse(fs.readFileSync(path.join(root, "schemas/behavior.schema.json"), "utf8"));
-let validate;
-try {
-  validate = new Ajv({ strict: true, allErrors: true }).compile(schema);
-  console.log("ok   the schema compiles in strict mode");
-} catch (e) {
-  fail("the schema does not compile in strict mode: " + e.message);
-  process.exit(1);
-}
-
-// null: the YAML itself is refused (a syntax error, a duplicate key), as an editor shows it.
-function errors(text) {
-  const doc = YAML.parseDocument(text, { uniqueKeys: true });
-  if (doc.errors.length) return doc.errors.map((e) => e.message);
-  return validate(doc.toJS()) ? [] : validate.errors.map((e) => `${e.instancePath} ${e.message}`);
-}
+const errors = strictChecker("schemas/behavior.schema.json", "the schema");
+if (!errors) finish();
 
 // Behaviour files; their unit tests (*.test.yaml) beside them have a schema of their own.
 const yamlFiles = (dir, tests = false) =>
@@ -54,9 +25,9 @@ const good = [
   "examples/obstacle_stop/obstacle_stop.yaml",
 ];
 for (const f of good) {
-  const e = errors(fs.readFileSync(path.join(root, f), "utf8"));
+  const e = errors(read(f));
   if (e.length) fail(`${f} is valid but the schema refuses it: ${e.join("; ")}`);
-  else console.log("ok   accepts " + f);
+  else ok("accepts " + f);
 }
 
 // Every structural rejection of the checker; the semantic ones (unknown components, Lua
@@ -72,31 +43,19 @@ const generated = {
     Array.from({ length: 8000 }, (_, i) => `x > ${i}`).join(" or ") + "\"}\n",
   "a lua: block of 36000 characters": "component: Q\nlua: |\n" + "  x = 1\n".repeat(6000) + "initial: A\nstates:\n  A: {}\n",
 };
-const bad = [...structural.map((f) => [f, fs.readFileSync(path.join(root, f), "utf8")]), ...Object.entries(generated)];
+const bad = [...structural.map((f) => [f, read(f)]), ...Object.entries(generated)];
 for (const [name, text] of bad) {
   if (errors(text).length === 0) fail(`${name} is rejected by activa check but the schema accepts it`);
-  else console.log("ok   refuses " + name);
+  else ok("refuses " + name);
 }
 
 // Behaviour tests (issue 17): the shipped ones pass their schema in strict mode, broken ones fail it.
-const testSchema = JSON.parse(fs.readFileSync(path.join(root, "schemas/behavior-test.schema.json"), "utf8"));
-let validateTest;
-try {
-  validateTest = new Ajv({ strict: true, allErrors: true }).compile(testSchema);
-  console.log("ok   the test schema compiles in strict mode");
-} catch (e) {
-  fail("the test schema does not compile in strict mode: " + e.message);
-}
-if (validateTest) {
-  const testErrors = (text) => {
-    const doc = YAML.parseDocument(text, { uniqueKeys: true });
-    if (doc.errors.length) return doc.errors.map((e) => e.message);
-    return validateTest(doc.toJS()) ? [] : validateTest.errors.map((e) => `${e.instancePath} ${e.message}`);
-  };
+const testErrors = strictChecker("schemas/behavior-test.schema.json", "the test schema");
+if (testErrors) {
   for (const f of yamlFiles("behaviors", true)) {
-    const e = testErrors(fs.readFileSync(path.join(root, f), "utf8"));
+    const e = testErrors(read(f));
     if (e.length) fail(`${f} is valid but the test schema refuses it: ${e.join("; ")}`);
-    else console.log("ok   accepts " + f);
+    else ok("accepts " + f);
   }
   const badTests = {
     "no cases": "behavior: x.yaml\n",
@@ -106,9 +65,8 @@ if (validateTest) {
   };
   for (const [name, text] of Object.entries(badTests)) {
     if (testErrors(text).length === 0) fail(`a test file with ${name} is accepted by the test schema`);
-    else console.log("ok   the test schema refuses " + name);
+    else ok("the test schema refuses " + name);
   }
 }
 
-console.log(failures ? `${failures} failure(s)` : "all passed");
-process.exit(failures ? 1 : 0);
+finish();
