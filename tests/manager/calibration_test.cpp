@@ -17,6 +17,7 @@
 #include "tools/manager/calibration_session.hpp"
 #include "tools/manager/manager_client.hpp"
 #include "tools/manager/manager_session.hpp"
+#include "tests/manager/replay_fixture.hpp"
 #include "tools/runner/replay_run.hpp"
 
 namespace activa::test {
@@ -185,44 +186,8 @@ TEST(CalibrationSwap, ApplyHandsTheSessionsTableOverAndABadFileChangesNothing) {
 
 // Apply over HTTP on a running replay: the logged ball (a colour no shipped calibration knows)
 // is seen from the frame after the swap on, every frame processed.
-constexpr const char* kToken = "calibration-token-0123456789ab";
-
-struct ManagedReplay {
-  TempDir dir;
-  tools::ReplayRun run;
-  manager::ManagerSession* session = nullptr;
-
-  static tools::ReplayRunOptions frames(TempDir& dir) {
-    cv::Mat img(240, 320, CV_8UC3, cv::Scalar(40, 140, 40));
-    cv::circle(img, {160, 150}, 14, cv::Scalar(200, 30, 200), cv::FILLED);  // a magenta ball
-    const std::string file = dir.file("ball.png");
-    EXPECT_TRUE(cv::imwrite(file, img));
-    tools::ReplayRunOptions o;
-    o.frames.files = {file};
-    o.frames.loop = true;
-    o.frames.cache = true;
-    return o;
-  }
-  ManagedReplay() : run(frames(dir)) {
-    manager::ManagerOptions m;
-    m.listen.port = 0;
-    m.token = kToken;
-    m.calibration_dir = dir.file("calibration");
-    std::string error, note;
-    session = run.host().serve_manager(m, nullptr, "replay", error, note);
-    EXPECT_NE(session, nullptr) << error;
-  }
-  manager::ManagerClient client() const { return manager::ManagerClient({"127.0.0.1", session->port(), kToken}); }
-  template <class F>
-  auto while_replaying(F&& f) {
-    auto fut = std::async(std::launch::async, std::forward<F>(f));
-    for (int i = 0; i < 20000 && fut.wait_for(std::chrono::seconds(0)) != std::future_status::ready; ++i) run.next();
-    return fut.get();
-  }
-};
-
 TEST(ManagerCalibration, ApplySwapsTheTableBetweenTwoFramesOverHttp) {
-  ManagedReplay r;
+  ManagedReplay r(cv::Scalar(200, 30, 200));  // a magenta ball
   ASSERT_EQ(r.run.next(), tools::ReplayRun::Outcome::Processed);
   EXPECT_EQ(r.run.output("ball_visible"), 0.0);
   const manager::Answer grabbed = r.while_replaying([&] { return r.client().post("/api/v1/calibration/frames", R"({"camera": "top"})"); });

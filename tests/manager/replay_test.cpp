@@ -3,64 +3,22 @@
 // says plainly that it has no simulator and no behaviour files.
 #include <gtest/gtest.h>
 
-#include <future>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "engine/core/engine.hpp"
-#include "tests/support/temp_dir.hpp"
-#include "tools/manager/manager_client.hpp"
-#include "tools/manager/manager_session.hpp"
+#include "tests/manager/replay_fixture.hpp"
 #include "tools/runner/engine_host.hpp"
-#include "tools/runner/replay_run.hpp"
 
 namespace activa::test {
 namespace {
 
 using nlohmann::json;
-constexpr const char* kReplayToken = "replay-token-0123456789abcdef";
 
-struct ManagedReplay {
-  TempDir dir;
-  tools::ReplayRun run;
-  manager::ManagerSession* session = nullptr;
-
-  static tools::ReplayRunOptions frames(TempDir& dir) {
-    // A field-green frame with an orange ball in it, looped so the replay never ends.
-    cv::Mat img(240, 320, CV_8UC3, cv::Scalar(40, 140, 40));
-    cv::circle(img, {160, 150}, 14, cv::Scalar(0, 110, 255), cv::FILLED);
-    const std::string file = dir.file("ball.png");
-    EXPECT_TRUE(cv::imwrite(file, img));
-    tools::ReplayRunOptions o;
-    o.frames.files = {file};
-    o.frames.loop = true;
-    o.frames.cache = true;
-    return o;
-  }
-
-  ManagedReplay() : run(frames(dir)) {
-    manager::ManagerOptions m;
-    m.listen.port = 0;
-    m.token = kReplayToken;
-    std::string error, note;
-    session = run.host().serve_manager(m, nullptr, "replay", error, note);
-    EXPECT_NE(session, nullptr) << error;
-  }
-
-  manager::ManagerClient client() const { return manager::ManagerClient({"127.0.0.1", session->port(), kReplayToken}); }
-  template <class F>
-  auto while_replaying(F&& f) {
-    auto fut = std::async(std::launch::async, std::forward<F>(f));
-    for (int i = 0; i < 20000 && fut.wait_for(std::chrono::seconds(0)) != std::future_status::ready; ++i) run.next();
-    return fut.get();
-  }
-  json perception() const {
-    const json snap = client().get("/api/v1/snapshot").json();
-    for (const auto& c : snap["components"])
-      if (c["name"] == "Perception") return c;
-    return {};
-  }
-};
+// What the replay's Manager shows of Perception.
+json perception(const ManagedReplay& r) {
+  const json snap = r.client().get("/api/v1/snapshot").json();
+  for (const auto& c : snap["components"])
+    if (c["name"] == "Perception") return c;
+  return {};
+}
 
 TEST(ManagerOnReplay, ServesTheReplaysComponentsAndSaysWhatItLacks) {
   ManagedReplay r;
@@ -70,7 +28,7 @@ TEST(ManagerOnReplay, ServesTheReplaysComponentsAndSaysWhatItLacks) {
   EXPECT_FALSE(api["has"]["sim"].get<bool>());
   EXPECT_FALSE(api["has"]["behaviors"].get<bool>());
 
-  const json p = r.perception();
+  const json p = perception(r);
   ASSERT_FALSE(p.is_null());
   EXPECT_TRUE(p["active"].get<bool>());
   EXPECT_EQ(p["holders"], json::array({"root"}));
@@ -87,7 +45,7 @@ TEST(ManagerOnReplay, ACommandAppliesAtTheNextFrameAndTheCameraShowsTheLoggedIma
   r.run.next();
   ASSERT_EQ(r.client().put("/api/v1/components/Perception/rate", R"({"hz": 5})").status, 202);
   r.run.next();
-  EXPECT_DOUBLE_EQ(r.perception()["rate"]["manager_hz"].get<double>(), 5.0);
+  EXPECT_DOUBLE_EQ(perception(r)["rate"]["manager_hz"].get<double>(), 5.0);
 
   const manager::Answer png = r.while_replaying([&] { return r.client().get("/api/v1/cameras/top.png"); });
   ASSERT_EQ(png.status, 200) << png.body;
