@@ -9,22 +9,11 @@
 #include "engine/language/internal/fsm_program.hpp"
 #include "engine/language/internal/lua_sandbox.hpp"
 #include "tests/behavior/fixture.hpp"
+#include "tests/behavior/lua_run.hpp"
+#include "tests/support/text.hpp"
 
 namespace activa::test {
 namespace {
-
-std::string run(LuaSandbox& lua, const std::string& expr) {
-  std::string err;
-  const int ref = lua.compile_expression(expr, "t.yaml", 1, err);
-  if (ref < 0) return "compile:" + err;
-  if (!lua.call(ref, err)) return "error:" + err;
-  const char* s = luaL_tolstring(lua.state(), -1, nullptr);
-  std::string out = std::string("ok:") + (s ? s : "");
-  lua_pop(lua.state(), 2);
-  return out;
-}
-
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 using Hostile = BehaviorFixture;
 
@@ -77,33 +66,33 @@ states:
 
 TEST(HostileLua, NoAddressIsShown) {
   LuaSandbox lua;
-  EXPECT_EQ(run(lua, "tostring({})"), "ok:table");
-  EXPECT_EQ(run(lua, "tostring(math.abs)"), "ok:function");
-  EXPECT_EQ(run(lua, "tostring(12) .. tostring(nil) .. tostring(true)"), "ok:12niltrue");
-  EXPECT_EQ(run(lua, "string.format('%s and %s', {}, math.abs)"), "ok:table and function");
-  EXPECT_EQ(run(lua, "string.format('%d%%-%5.1f|%-3s|', 3, 2.25, 'x')"), "ok:3%-  2.2|x  |");
+  EXPECT_EQ(run_expression(lua, "tostring({})"), "ok:table");
+  EXPECT_EQ(run_expression(lua, "tostring(math.abs)"), "ok:function");
+  EXPECT_EQ(run_expression(lua, "tostring(12) .. tostring(nil) .. tostring(true)"), "ok:12niltrue");
+  EXPECT_EQ(run_expression(lua, "string.format('%s and %s', {}, math.abs)"), "ok:table and function");
+  EXPECT_EQ(run_expression(lua, "string.format('%d%%-%5.1f|%-3s|', 3, 2.25, 'x')"), "ok:3%-  2.2|x  |");
   for (const char* e : {"string.format('%p', {})", "string.format('%p', 'text')", "('%10p'):format(1)",
                         "string.format('%d %p', 1, {})"})
-    EXPECT_TRUE(contains(run(lua, e), "%p is not available")) << e << " -> " << run(lua, e);
+    EXPECT_TRUE(contains(run_expression(lua, e), "%p is not available")) << e << " -> " << run_expression(lua, e);
 }
 
 TEST(HostileLua, TheRandomGeneratorIsDeterministic) {
   LuaSandbox a, b;
-  EXPECT_EQ(run(a, "math.random(1, 1000000)"), run(b, "math.random(1, 1000000)"));
-  EXPECT_TRUE(contains(run(a, "math.randomseed()"), "bad argument")) << "no reseeding from the time and an address";
-  EXPECT_EQ(run(a, "(function() math.randomseed(7) return math.random(1, 10) end)()"),
-            run(b, "(function() math.randomseed(7) return math.random(1, 10) end)()"));
+  EXPECT_EQ(run_expression(a, "math.random(1, 1000000)"), run_expression(b, "math.random(1, 1000000)"));
+  EXPECT_TRUE(contains(run_expression(a, "math.randomseed()"), "bad argument")) << "no reseeding from the time and an address";
+  EXPECT_EQ(run_expression(a, "(function() math.randomseed(7) return math.random(1, 10) end)()"),
+            run_expression(b, "(function() math.randomseed(7) return math.random(1, 10) end)()"));
 }
 
 TEST(HostileLua, StringRepIsBoundedByItsResult) {
   LuaSandbox lua;
   // Before: the C loop ran math.maxinteger times, out of the instruction limit's sight.
-  EXPECT_EQ(run(lua, "#string.rep('', math.maxinteger)"), "ok:0");
-  EXPECT_EQ(run(lua, "#string.rep('', math.maxinteger, '')"), "ok:0");
-  EXPECT_TRUE(contains(run(lua, "string.rep('x', math.maxinteger)"), "longer than 1048576 bytes"));
-  EXPECT_TRUE(contains(run(lua, "string.rep('', math.maxinteger, ',')"), "longer than 1048576 bytes"));
-  EXPECT_EQ(run(lua, "string.rep('ab', 3, ',')"), "ok:ab,ab,ab");
-  EXPECT_EQ(run(lua, "('ab'):rep(2)"), "ok:abab");
+  EXPECT_EQ(run_expression(lua, "#string.rep('', math.maxinteger)"), "ok:0");
+  EXPECT_EQ(run_expression(lua, "#string.rep('', math.maxinteger, '')"), "ok:0");
+  EXPECT_TRUE(contains(run_expression(lua, "string.rep('x', math.maxinteger)"), "longer than 1048576 bytes"));
+  EXPECT_TRUE(contains(run_expression(lua, "string.rep('', math.maxinteger, ',')"), "longer than 1048576 bytes"));
+  EXPECT_EQ(run_expression(lua, "string.rep('ab', 3, ',')"), "ok:ab,ab,ab");
+  EXPECT_EQ(run_expression(lua, "('ab'):rep(2)"), "ok:abab");
 }
 
 // A clock that moves 1 ms at every reading: the limit is reached after a known number of checks.
@@ -115,11 +104,11 @@ TEST(HostileLua, WallTimeIsBoundedInsideLibraryFunctions) {
   limits.clock = &fake_clock;
   LuaSandbox lua(limits);
   // Few instructions, many C calls: the instruction limit alone never fires.
-  const std::string r = run(lua, "(function() local n = 0 for i = 1, 50 do n = n + #table.concat({'a', 'b'}) end return n end)()");
+  const std::string r = run_expression(lua, "(function() local n = 0 for i = 1, 50 do n = n + #table.concat({'a', 'b'}) end return n end)()");
   EXPECT_TRUE(contains(r, "time limit exceeded (10 ms a call")) << r;
-  EXPECT_EQ(run(lua, "#table.concat({'a', 'b'})"), "ok:2") << "re-armed for the next call";
+  EXPECT_EQ(run_expression(lua, "#table.concat({'a', 'b'})"), "ok:2") << "re-armed for the next call";
   const std::string slow_sort =
-      run(lua, "(function() local t = {3, 2, 1} for i = 1, 50 do table.sort(t) end return t[1] end)()");
+      run_expression(lua, "(function() local t = {3, 2, 1} for i = 1, 50 do table.sort(t) end return t[1] end)()");
   EXPECT_TRUE(contains(slow_sort, "time limit exceeded")) << slow_sort;
 }
 
@@ -128,7 +117,7 @@ TEST(HostileLua, WallTimeIsBoundedInPureLuaLoopsToo) {
   limits.clock = &fake_clock;
   limits.instructions = 1000000000;  // the time limit alone must stop it
   LuaSandbox lua(limits);
-  const std::string r = run(lua, "(function() while true do end end)()");
+  const std::string r = run_expression(lua, "(function() while true do end end)()");
   EXPECT_TRUE(contains(r, "time limit exceeded")) << r;
 }
 

@@ -6,21 +6,10 @@
 
 #include "engine/language/internal/lua_sandbox.hpp"
 #include "tests/behavior/fixture.hpp"
+#include "tests/behavior/lua_run.hpp"
 
 namespace activa::test {
 namespace {
-
-// Compiles and runs an expression; returns "ok:<tostring>" or "error:<message>".
-std::string run(LuaSandbox& lua, const std::string& expr) {
-  std::string err;
-  const int ref = lua.compile_expression(expr, "t.yaml", 3, err);
-  if (ref < 0) return "compile:" + err;
-  if (!lua.call(ref, err)) return "error:" + err;
-  const char* s = luaL_tolstring(lua.state(), -1, nullptr);
-  std::string out = std::string("ok:") + (s ? s : "");
-  lua_pop(lua.state(), 2);
-  return out;
-}
 
 TEST(LuaSandbox, EscapesFindNothing) {
   LuaSandbox lua;
@@ -28,18 +17,18 @@ TEST(LuaSandbox, EscapesFindNothing) {
                         "dofile('/etc/passwd')", "debug.getinfo(1)", "getmetatable('').__index",
                         "setmetatable({}, {})", "rawset(_G, 'x', 1)", "collectgarbage('count')",
                         "string.dump(print)", "package.path", "pcall(error)"}) {
-    const std::string r = run(lua, e);
+    const std::string r = run_expression(lua, e);
     EXPECT_EQ(r.rfind("error:t.yaml:3: attempt to", 0), 0u) << e << " -> " << r;
   }
 }
 
 TEST(LuaSandbox, LibraryTablesAreReadOnly) {
   LuaSandbox lua;
-  EXPECT_NE(run(lua, "(function() math.pi = 3 end)()").find("read-only"), std::string::npos);
-  EXPECT_NE(run(lua, "(function() string.len = nil end)()").find("read-only"), std::string::npos);
-  EXPECT_EQ(run(lua, "math.pi > 3.14"), "ok:true");
-  EXPECT_EQ(run(lua, "('abc'):upper()"), "ok:ABC");
-  EXPECT_NE(run(lua, "('abc'):find('b')").find("error:"), std::string::npos) << "no pattern matching";
+  EXPECT_NE(run_expression(lua, "(function() math.pi = 3 end)()").find("read-only"), std::string::npos);
+  EXPECT_NE(run_expression(lua, "(function() string.len = nil end)()").find("read-only"), std::string::npos);
+  EXPECT_EQ(run_expression(lua, "math.pi > 3.14"), "ok:true");
+  EXPECT_EQ(run_expression(lua, "('abc'):upper()"), "ok:ABC");
+  EXPECT_NE(run_expression(lua, "('abc'):find('b')").find("error:"), std::string::npos) << "no pattern matching";
 }
 
 TEST(LuaSandbox, BytecodeIsRefused) {
@@ -59,17 +48,17 @@ TEST(LuaSandbox, RunawayExpressionIsStoppedEveryTime) {
     EXPECT_FALSE(lua.call(ref, err));
     EXPECT_NE(err.find("instruction limit"), std::string::npos) << err;
   }
-  EXPECT_EQ(run(lua, "1 + 1"), "ok:2");
+  EXPECT_EQ(run_expression(lua, "1 + 1"), "ok:2");
 }
 
 TEST(LuaSandbox, MemoryBombIsStopped) {
   LuaSandbox lua;
-  const std::string r = run(lua, "(function() local s = string.rep('x', 2^20) for i = 1, 12 do s = s .. s end return #s end)()");
+  const std::string r = run_expression(lua, "(function() local s = string.rep('x', 2^20) for i = 1, 12 do s = s .. s end return #s end)()");
   EXPECT_NE(r.find("not enough memory"), std::string::npos) << r;
-  const std::string r2 = run(lua, "(function() local t = {} for i = 1, 1e8 do t[i] = i end return #t end)()");
+  const std::string r2 = run_expression(lua, "(function() local t = {} for i = 1, 1e8 do t[i] = i end return #t end)()");
   EXPECT_EQ(r2.rfind("error:", 0), 0u) << r2;
   EXPECT_LT(lua.memory_in_use(), 4u << 20);
-  EXPECT_EQ(run(lua, "2 * 21"), "ok:42") << "the state is usable afterwards";
+  EXPECT_EQ(run_expression(lua, "2 * 21"), "ok:42") << "the state is usable afterwards";
 }
 
 TEST(LuaSandbox, ErrorsCarryTheYamlLine) {
@@ -78,7 +67,7 @@ TEST(LuaSandbox, ErrorsCarryTheYamlLine) {
   EXPECT_LT(lua.compile_expression("1 +", "f.yaml", 12, err), 0);
   std::string msg;
   EXPECT_EQ(LuaSandbox::split_message(err, msg), 12) << err;
-  EXPECT_EQ(run(lua, "nothing.here"), "error:t.yaml:3: attempt to index a nil value (global 'nothing')");
+  EXPECT_EQ(run_expression(lua, "nothing.here"), "error:t.yaml:3: attempt to index a nil value (global 'nothing')");
 }
 
 using Guards = BehaviorFixture;

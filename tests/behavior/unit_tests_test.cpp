@@ -5,11 +5,10 @@
 #include "engine/language/catalogue.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/support/test_components.hpp"
+#include "tests/support/text.hpp"
 
 namespace activa::test {
 namespace {
-
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 const char* kDrive = R"Y(component: Drive
 rate_hz: 10

@@ -3,11 +3,10 @@
 // survive a hot reload by name and type; each change is an event.
 #include "engine/language/internal/lua_writes.hpp"
 #include "tests/behavior/fixture.hpp"
+#include "tests/support/text.hpp"
 
 namespace activa::test {
 namespace {
-
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto i = s.find(from);
