@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "tests/game/game_run.hpp"
 
@@ -29,51 +31,63 @@ bool legal(const Eigen::Vector3d& p, bool we_kick_off) {
 }
 
 // From random starts anywhere in the own half, facing anywhere: at the end of READY the robot
-// stands at a legal kick-off position near its target, and in SET it does not walk.
-TEST(GameRules, ReadyEndsAtALegalKickoffPositionWithin45sAndSetHasNoMotion) {
-  int legal_count = 0, runs = 0;
-  std::string report;
-  for (std::uint64_t seed = 1; seed <= 6; ++seed)
-    for (const bool ours : {true, false}) {
-      const GameRun g = run_game(game_start(seed, kPlayingAt + 0.5, league(ours)));
-      ASSERT_FALSE(g.samples.empty());
-      const double set_at = g.record("state set");
-      ASSERT_NEAR(set_at, kSetAt, 0.05) << g.records_text();
-      const GameSample& end_of_ready = g.at(set_at);
-      const Eigen::Vector2d target(ours ? -0.3 : -1.0, 0.0);
-      const double off = (end_of_ready.pose.head<2>() - target).norm();
-      double arrived_at = -1;
-      for (const auto& s : g.samples)
-        if (s.arrived && s.game == "Ready") {
-          arrived_at = s.t;
-          break;
-        }
-      const bool ok = legal(end_of_ready.pose, ours) && end_of_ready.upright;
-      legal_count += ok;
-      ++runs;
-      char line[200];
-      std::snprintf(line, sizeof line,
-                    "seed %llu %s kick-off: start (%+.2f, %+.2f, %+.2f) -> (%+.2f, %+.2f, %+.2f), %.2f m from the "
-                    "target, there %.1f s into READY%s\n",
-                    static_cast<unsigned long long>(seed), ours ? "our" : "their", g.samples.front().pose.x(),
-                    g.samples.front().pose.y(), g.samples.front().pose.z(), end_of_ready.pose.x(), end_of_ready.pose.y(),
-                    end_of_ready.pose.z(), off, arrived_at < 0 ? -1.0 : arrived_at - 2.0, ok ? "" : "  ILLEGAL");
-      report += line;
-      EXPECT_TRUE(ok) << line;
-      EXPECT_LT(off, 0.5) << line;
-      EXPECT_LT(std::abs(end_of_ready.pose.z()), 0.5) << "facing the opponent goal: " << line;
-      // SET: the Game stands from its first cycle; the walk has stopped half a second in, and
-      // from then on the robot stays where it is until PLAYING.
-      EXPECT_EQ(g.at(set_at + 0.011).game, "Set");
-      const GameSample& settled = g.at(set_at + 0.5);
-      for (const auto& s : g.samples) {
-        if (s.t < set_at + 0.5 || s.t >= kPlayingAt - 0.01) continue;
-        ASSERT_FALSE(s.walking) << "walking at " << s.t << " in SET: " << line;
-        ASSERT_LT((s.pose - settled.pose).norm(), 0.01) << "moved at " << s.t << " in SET: " << line;
-      }
+// stands at a legal kick-off position near its target, and in SET it does not walk. One test
+// per start and kick-off side, so that ctest spreads the twelve games over the cores.
+struct Start {
+  std::uint64_t seed;
+  bool ours;  // we kick off
+};
+
+class KickoffPosition : public ::testing::TestWithParam<Start> {};
+
+TEST_P(KickoffPosition, ReadyEndsAtALegalKickoffPositionWithin45sAndSetHasNoMotion) {
+  const auto [seed, ours] = GetParam();
+  const GameRun g = run_game(game_start(seed, kPlayingAt + 0.5, league(ours)));
+  ASSERT_FALSE(g.samples.empty());
+  const double set_at = g.record("state set");
+  ASSERT_NEAR(set_at, kSetAt, 0.05) << g.records_text();
+  const GameSample& end_of_ready = g.at(set_at);
+  const Eigen::Vector2d target(ours ? -0.3 : -1.0, 0.0);
+  const double off = (end_of_ready.pose.head<2>() - target).norm();
+  double arrived_at = -1;
+  for (const auto& s : g.samples)
+    if (s.arrived && s.game == "Ready") {
+      arrived_at = s.t;
+      break;
     }
-  std::printf("%s%d of %d legal at the end of READY\n", report.c_str(), legal_count, runs);
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "seed %llu %s kick-off: start (%+.2f, %+.2f, %+.2f) -> (%+.2f, %+.2f, %+.2f), %.2f m from the "
+                "target, there %.1f s into READY",
+                static_cast<unsigned long long>(seed), ours ? "our" : "their", g.samples.front().pose.x(),
+                g.samples.front().pose.y(), g.samples.front().pose.z(), end_of_ready.pose.x(), end_of_ready.pose.y(),
+                end_of_ready.pose.z(), off, arrived_at < 0 ? -1.0 : arrived_at - 2.0);
+  std::printf("%s\n", line);
+  EXPECT_TRUE(legal(end_of_ready.pose, ours) && end_of_ready.upright) << "ILLEGAL: " << line;
+  EXPECT_LT(off, 0.5) << line;
+  EXPECT_LT(std::abs(end_of_ready.pose.z()), 0.5) << "facing the opponent goal: " << line;
+  // SET: the Game stands from its first cycle; the walk has stopped half a second in, and
+  // from then on the robot stays where it is until PLAYING.
+  EXPECT_EQ(g.at(set_at + 0.011).game, "Set");
+  const GameSample& settled = g.at(set_at + 0.5);
+  for (const auto& s : g.samples) {
+    if (s.t < set_at + 0.5 || s.t >= kPlayingAt - 0.01) continue;
+    ASSERT_FALSE(s.walking) << "walking at " << s.t << " in SET: " << line;
+    ASSERT_LT((s.pose - settled.pose).norm(), 0.01) << "moved at " << s.t << " in SET: " << line;
+  }
 }
+
+std::vector<Start> starts() {
+  std::vector<Start> out;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed)
+    for (const bool ours : {true, false}) out.push_back({seed, ours});
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(GameRules, KickoffPosition, ::testing::ValuesIn(starts()),
+                         [](const ::testing::TestParamInfo<Start>& i) {
+                           return "seed" + std::to_string(i.param.seed) + (i.param.ours ? "_our_kickoff" : "_their_kickoff");
+                         });
 
 }  // namespace
 }  // namespace activa::test
