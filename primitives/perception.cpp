@@ -156,7 +156,10 @@ class Perception : public Component {
     }
     for (const Detection* g : {&d.blue_goal, &d.yellow_goal}) {
       if (!g->visible || !g->posts_visible) continue;
-      if (const auto p = pose_from_goal(*g, pose, cam, posts_of(*g))) {
+      const auto p = pose_from_goal(*g, pose, cam, posts_of(*g));
+      // A post's foot near the horizon puts it metres too far, and so the robot off the field
+      // (seen in the simulator: 4.7 m off at the centre spot); a robot stands on the carpet.
+      if (p && on_carpet(p->pose.x, p->pose.y)) {
         pose_valid.set(true);
         pose_x.set(p->pose.x);
         pose_y.set(p->pose.y);
@@ -164,6 +167,10 @@ class Perception : public Component {
         break;
       }
     }
+  }
+
+  bool on_carpet(double x, double y) const {
+    return std::abs(x) <= field_.half_length() + field_.border && std::abs(y) <= field_.half_width() + field_.border;
   }
 
   // The posts' bottoms in the field frame, left and right as seen facing the goal from the field.

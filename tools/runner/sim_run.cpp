@@ -50,6 +50,8 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
     });
 
   platform::sim::Simulator* sim = nullptr;  // while run_scenario runs
+  platform::EventLog* event_log = nullptr;   // likewise
+  PoseCheck pose_check(host.engine());
   CameraCycleCost cost;
   platform::CameraId camera = platform::CameraId::Bottom;
   platform::sim::Stance stance = platform::sim::Stance::Upright;
@@ -61,6 +63,7 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
       camera = robot.selected_camera();
       r.camera_switches++;
     }
+    if (const platform::Frame* f = robot.latest_frame()) pose_check.sample(f->seq, robot.body().pose, sim->time(), event_log);
     if (robot.stance() != stance) {
       if (stance == platform::sim::Stance::Upright) r.falls++;
       stance = robot.stance();
@@ -89,9 +92,11 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
     host.close_manager();  // its server stops and its holds go while the robot still exists
     host.stop();  // on_stop hooks still have their robot, and the log sees the tree stop
     log.set_event_log(nullptr);
+    event_log = nullptr;
   };
   auto ran = platform::sim::run_scenario(scenario, run, [&](platform::sim::Simulator& s, platform::EventLog* l) {
     sim = &s;
+    event_log = l;
     log.set_event_log(l);
     if (!host.started()) {
       host.attach(s.robot());
@@ -122,6 +127,7 @@ SimRunResult run_sim(const platform::Scenario& scenario, const SimRunOptions& op
   r.transitions = log.transitions();
   r.cycles = host.cycles();
   r.cost_per_frame_us = cost.per_frame_us();
+  r.pose_errors = pose_check.errors();
   if (!ran.ok()) {
     r.diagnostics.insert(r.diagnostics.end(), ran.diagnostics.begin(), ran.diagnostics.end());
     return r;

@@ -15,6 +15,7 @@
 #include "platform/sim/run_scenario.hpp"
 #include "platform/sim/scenario.hpp"
 #include "tools/manager/manager_session.hpp"
+#include "tools/runner/pose_check.hpp"
 #include "tools/runner/run_statistics.hpp"
 
 namespace activa {
@@ -60,6 +61,7 @@ struct SimRunResult {
   int throw_ins = 0;
   std::uint64_t cycles = 0, hook_calls = 0;
   std::vector<double> cost_per_frame_us;  // engine CPU per 30 Hz camera cycle
+  PoseErrors pose_errors;                 // of each goal-based pose estimate against the truth
   std::vector<std::string> transitions;   // "Player: LookForBall -> Approach @ 1.2"
   std::string tree_at_end;                // the activation tree and statistics, as text
   std::vector<ComponentStats> component_stats;

@@ -29,6 +29,13 @@ std::string format_summary(const SimRunResult& r) {
                   c.median, c.p99, c.max, c.n);
     s += buf;
   }
+  if (const Spread m = spread_of(r.pose_errors.position_m); m.n > 0) {
+    const Spread d = spread_of(r.pose_errors.heading_deg);
+    std::snprintf(buf, sizeof buf,
+                  "goal-based pose: %zu estimates, off by median %.2f m (p99 %.2f, max %.2f) and %.1f deg (p99 %.1f)\n",
+                  m.n, m.median, m.p99, m.max, d.median, d.p99);
+    s += buf;
+  }
   s += "per-component statistics (CPU per step; activations):\n";
   s += "component            runs      mean_us   max_us   activations\n";
   for (const auto& c : r.component_stats) {
