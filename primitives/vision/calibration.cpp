@@ -31,6 +31,11 @@ detector_fields() {
            {"ball_horizon_margin", &DetectorParams::ball_horizon_margin},
            {"ball_max_fill", &DetectorParams::ball_max_fill},
            {"ball_max_unknown_around", &DetectorParams::ball_max_unknown_around},
+           {"ball_min_ground_below", &DetectorParams::ball_min_ground_below},
+           {"ball_max_unknown_on_ground", &DetectorParams::ball_max_unknown_on_ground},
+           {"ball_rim", &DetectorParams::ball_rim},
+           {"ball_camera_height", &DetectorParams::ball_camera_height},
+           {"ball_min_size_ratio", &DetectorParams::ball_min_size_ratio},
            {"goal_min_density", &DetectorParams::goal_min_density},
            {"goal_horizon_min", &DetectorParams::goal_horizon_min},
            {"goal_horizon_max", &DetectorParams::goal_horizon_max},
@@ -103,6 +108,17 @@ struct Reader {
     return v;
   }
 
+  std::optional<double> real(const YAML::Node& n, double lo, double hi, const std::string& what) {
+    const auto v = real(n, what);
+    if (v && (*v < lo || *v > hi)) {
+      std::ostringstream o;
+      o << what << " must be in [" << lo << ", " << hi << "], got '" << n.Scalar() << "'";
+      error(n, o.str());
+      return std::nullopt;
+    }
+    return v;
+  }
+
   // A flow or block sequence of `min`..`max` integers in [0, 255].
   std::optional<std::vector<long>> bytes(const YAML::Node& n, std::size_t min, std::size_t max, const std::string& what) {
     if (!n.IsSequence() || n.size() < min || n.size() > max) {
@@ -130,12 +146,18 @@ struct Reader {
 
   void parse_class(const YAML::Node& n, const std::string& cname, ClassCalibration& c) {
     if (n.IsNull()) return;  // "yellow:" with nothing: a class this venue does not use
-    if (!check_map(n, "class '" + cname + "'", {"boxes", "yuv", "rgb", "radius", "min_count"})) return;
+    if (!check_map(n, "class '" + cname + "'", {"boxes", "yuv", "rgb", "radius", "min_count", "shade"})) return;
     if (const auto& r = n["radius"]) {
       if (auto v = integer(r, 0, 64, "radius")) c.radius = static_cast<int>(*v);
     }
     if (const auto& m = n["min_count"]) {
       if (auto v = integer(m, 1, 1000000, "min_count")) c.min_count = static_cast<std::uint32_t>(*v);
+    }
+    if (const auto& sh = n["shade"]) {
+      const auto lo = sh.IsSequence() && sh.size() == 2 ? real(sh[0], 0.2, 1.0, "shade low gain") : std::nullopt;
+      const auto hi = sh.IsSequence() && sh.size() == 2 ? real(sh[1], 1.0, 2.0, "shade high gain") : std::nullopt;
+      if (!sh.IsSequence() || sh.size() != 2) error(sh, "shade must be [low gain, high gain], e.g. [0.6, 1.1]");
+      if (lo && hi) c.shade_lo = *lo, c.shade_hi = *hi;
     }
     if (const auto& boxes = n["boxes"]) {
       each(boxes, "boxes", [&](const YAML::Node& b) {
@@ -269,6 +291,7 @@ std::string format_calibration(const ColourCalibration& cal, const std::string& 
     o << "  " << kColourClassNames[i] << ":\n";
     o << "    radius: " << c.radius << "\n";
     o << "    min_count: " << c.min_count << "\n";
+    if (c.shade_lo != 1.0 || c.shade_hi != 1.0) o << "    shade: [" << c.shade_lo << ", " << c.shade_hi << "]\n";
     if (!c.boxes.empty()) {
       o << "    boxes:\n";
       for (const auto& b : c.boxes)

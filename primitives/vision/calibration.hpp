@@ -39,6 +39,10 @@ struct ClassCalibration {
   std::vector<ColourSample> samples;  // claimed with a neighbourhood of `radius`
   int radius = 8;                     // YUV units (Chebyshev), rounded to table cells
   std::uint32_t min_count = 1;        // samples a table cell needs before it counts (noise gate)
+  // Shading: each sample also stands for itself under gains [shade_lo, shade_hi] of the light
+  // (Y scaled by g, U and V around 128 by g: a diffuse surface in less or more light), so the
+  // shaded half of a ball is its class though only its lit half was annotated. 1, 1 = off.
+  double shade_lo = 1.0, shade_hi = 1.0;
 };
 
 struct ColourCalibration {

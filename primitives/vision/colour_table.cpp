@@ -1,6 +1,7 @@
 #include "primitives/vision/colour_table.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace activa::perception {
@@ -48,6 +49,22 @@ void box_sum_axis(std::uint32_t* s, int axis, int r, Extent& e) {
   e.hi[axis] = out_hi;
 }
 
+// The shaded copies of a sample (ClassCalibration::shade_lo/hi): one per table step of Y
+// between the gains. Each carries a quarter of the sample's weight (at least 1), so a cell that
+// real samples of another class hold -- a dark red arm, the dim wall -- stays theirs: shading
+// only fills colours nobody annotated. Samples below the noise gate have no copies.
+template <class F>
+void for_shades(const ColourSample& smp, const ClassCalibration& cc, F&& vote) {
+  if ((cc.shade_lo >= 1.0 && cc.shade_hi <= 1.0) || smp.count < cc.min_count) return;
+  const double y = smp.yuv.y, u = smp.yuv.u - 128.0, v = smp.yuv.v - 128.0;
+  const double step = (1 << ColourTable::kShift) / std::max(y, 16.0);  // one table step of Y
+  const std::uint32_t w = std::max<std::uint32_t>(1u, smp.count / 4);
+  for (double g = cc.shade_lo; g <= cc.shade_hi + 1e-9; g += step) {
+    if (std::abs(g - 1.0) < step / 2) continue;  // the sample itself
+    vote(Yuv{clamp_byte(g * y), clamp_byte(128.0 + g * u), clamp_byte(128.0 + g * v)}, w);
+  }
+}
+
 template <class F>
 void each_cell(const Extent& e, F&& f) {
   for (int y = e.lo[0]; y <= e.hi[0]; ++y)
@@ -69,10 +86,14 @@ ColourTableStats ColourTable::build(const ColourCalibration& cal) {
     std::uint32_t* s = score_.data() + static_cast<std::size_t>(c) * kCells;
     Extent& e = ext[c];
     if (!cc.samples.empty()) {
+      auto vote = [&](Yuv c, std::uint32_t count) {
+        std::uint32_t& v = s[cell(c.y, c.u, c.v)];
+        v = static_cast<std::uint32_t>(std::min<std::uint64_t>(std::uint64_t{v} + count, kBoxScore / 1024));
+        e.add(c.y >> kShift, c.u >> kShift, c.v >> kShift);
+      };
       for (const ColourSample& smp : cc.samples) {
-        std::uint32_t& v = s[cell(smp.yuv.y, smp.yuv.u, smp.yuv.v)];
-        v = std::min<std::uint64_t>(std::uint64_t{v} + smp.count, kBoxScore / 1024);
-        e.add(smp.yuv.y >> kShift, smp.yuv.u >> kShift, smp.yuv.v >> kShift);
+        vote(smp.yuv, smp.count);
+        for_shades(smp, cc, vote);
       }
       if (cc.min_count > 1) each_cell(e, [&](int i) { if (s[i] < cc.min_count) s[i] = 0; });
       // Radius in YUV units to cells: a sample claims its neighbours within radius/4 cells.

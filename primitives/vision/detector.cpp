@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#include "primitives/vision/ball_centre.hpp"
+#include "primitives/vision/ball_size.hpp"
+#include "primitives/vision/ball_surroundings.hpp"
+
 namespace activa::perception {
 namespace {
 
@@ -50,6 +54,21 @@ PixelPoint post_bottom(const ClassImage& img, ColourClass cls, int c0, int c1, i
   return {img.px(sum_c / n), (sum_r / n) * img.step_y + img.step_y - 1};
 }
 
+// A ball cut by the border: the centre from its visible arc (ball_centre.hpp) instead of the
+// centre of mass of the part in view, when the fit agrees with the blob (radius at most its
+// longer side, centre within a radius of the box).
+void fit_cut_centre(const Blob& b, const ClassImage& img, const DetectorParams& p, Detection& d) {
+  if (!surroundings_of(b, img, p).near_border) return;
+  const double pa = p.pixel_aspect_for(img.image_width, img.image_height);
+  const auto fit = fit_visible_arc(b, img, pa, rim_cells_x(img, p), rim_cells_y(img, p));
+  if (!fit) return;
+  const double longest = blob_diameter_rows(b, pa);
+  if (fit->radius < 0.35 * longest || fit->radius > 0.75 * longest) return;
+  d.cx = fit->centre.x, d.cy = fit->centre.y;
+  d.x = normalise(d.cx, img.image_width);
+  d.y = normalise(d.cy, img.image_height);
+}
+
 }  // namespace
 
 double unknown_around(const Blob& b, const ClassImage& img) {
@@ -77,12 +96,20 @@ BallVerdict judge_ball(const Blob& b, const ClassImage& img, const Horizon& hz, 
   const double area = static_cast<double>(img.image_width) * img.image_height;
   if (b.pixels > p.ball_max_fill * area) return BallVerdict::TooBig;
   if (b.density < p.ball_min_density) return BallVerdict::TooSparse;
+  const BallSurroundings around = surroundings_of(b, img, p);
   // A ball cut by the image border shows a disc segment: up to about 2:1 when half is in view.
-  const double max_aspect = b.touches_border(img) ? std::max(2.0 * p.ball_max_aspect, 2.5) : p.ball_max_aspect;
-  if (b.aspect(p.pixel_aspect_for(img.image_width, img.image_height)) > max_aspect) return BallVerdict::NotRound;
-  if (!hz.valid || b.cy < hz.at(b.cx) - p.ball_horizon_margin) return BallVerdict::AboveHorizon;
-  if (unknown_around(b, img) > p.ball_max_unknown_around) return BallVerdict::AmidUnknown;
-  return BallVerdict::Ok;
+  // Its blurred rim may leave the last cells before the border unclassified: near counts.
+  const double pa = p.pixel_aspect_for(img.image_width, img.image_height);
+  const double max_aspect = around.near_border ? std::max(2.0 * p.ball_max_aspect, 2.5) : p.ball_max_aspect;
+  if (b.aspect(pa) > max_aspect) return BallVerdict::NotRound;
+  // A ball stands on the carpet: its bottom reaches the carpet's top (a ball at the far border
+  // has its centre a radius above it).
+  if (!hz.valid || b.y1 < hz.at(b.cx) - p.ball_horizon_margin) return BallVerdict::AboveHorizon;
+  if (blob_diameter_rows(b, pa) < min_ball_diameter(b.cy, hz.at(b.cx), p)) return BallVerdict::TooSmallForRow;
+  if (around.unknown <= p.ball_max_unknown_around) return BallVerdict::Ok;
+  const bool on_ground = around.below_in_view && around.ground_below >= p.ball_min_ground_below;
+  if (on_ground && around.unknown <= p.ball_max_unknown_on_ground) return BallVerdict::Ok;
+  return BallVerdict::AmidUnknown;
 }
 
 bool judge_goal(const Blob& b, const Horizon& hz, const DetectorParams& p) {
@@ -119,6 +146,7 @@ int detect_balls(std::span<const Blob> blobs, const ClassImage& img, const Horiz
       --i;
     }
     out[i] = from_blob(b, img);
+    if (!any_ball) fit_cut_centre(b, img, p, out[i]);
   }
   return n;
 }

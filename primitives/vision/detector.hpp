@@ -12,7 +12,7 @@
 namespace activa::perception {
 
 // Why a blob is not the ball; Ok when it is one. Exposed so tests and tools can say why.
-enum class BallVerdict { Ok, TooSmall, TooBig, TooSparse, NotRound, AboveHorizon, AmidUnknown };
+enum class BallVerdict { Ok, TooSmall, TooBig, TooSparse, NotRound, AboveHorizon, AmidUnknown, TooSmallForRow };
 
 // Fraction of the cells in a ring around the blob's box that no class claims. A ball lies on
 // carpet or lines; the orange-looking specks on a red robot arm sit amid the arm's unclassified

@@ -32,6 +32,14 @@ struct DetectorParams {
   double ball_horizon_margin = 4.0;   // pixels: the centre may be this far above the horizon
   double ball_max_fill = 0.5;         // a ball blob covering more of the image than this is a wall
   double ball_max_unknown_around = 0.5;  // see unknown_around() in detector.hpp
+  // Issue 18 (ball_surroundings.hpp, ball_size.hpp): a ball with carpet or line under it (this
+  // share of the band below) may stand amid more unclassified colour -- the net, the wall, a
+  // robot's legs -- up to ball_max_unknown_on_ground.
+  double ball_min_ground_below = 0.5;
+  double ball_max_unknown_on_ground = 0.9;
+  double ball_rim = 1.0;              // physical pixels of blurred rim between a ball and its ring
+  double ball_camera_height = 0.5;    // m: a Nao's camera standing (both cameras ~0.46-0.52 m)
+  double ball_min_size_ratio = 0.5;   // of the least diameter the geometry allows at the row
 
   // Goals: big enough, and the centre of mass at a bounded distance from the horizon, measured
   // in blob heights (positive = centre above the horizon).

@@ -35,7 +35,7 @@ TEST(CalibrationErrors, EmptyBoxRange) {
 
 TEST(CalibrationErrors, UnknownKey) {
   EXPECT_EQ(first_error("classes:\n  white:\n    radios: 3\n"),
-            "cal.yaml:3:5: error: unknown key 'radios' in class 'white' (expected one of: boxes, min_count, radius, rgb, yuv)");
+            "cal.yaml:3:5: error: unknown key 'radios' in class 'white' (expected one of: boxes, min_count, radius, rgb, shade, yuv)");
 }
 
 TEST(CalibrationErrors, DuplicateKeyIsNotSilentlyIgnored) {

@@ -2518,6 +2518,11 @@ detector:
   ball_horizon_margin: 4
   ball_max_fill: 0.5
   ball_max_unknown_around: 0.5
+  ball_min_ground_below: 0.5
+  ball_max_unknown_on_ground: 0.9
+  ball_rim: 1
+  ball_camera_height: 0.5
+  ball_min_size_ratio: 0.5
   goal_min_density: 0.08
   goal_horizon_min: -0.6
   goal_horizon_max: 1.2
