@@ -39,9 +39,11 @@ struct ClassCalibration {
   std::vector<ColourSample> samples;  // claimed with a neighbourhood of `radius`
   int radius = 8;                     // YUV units (Chebyshev), rounded to table cells
   std::uint32_t min_count = 1;        // samples a table cell needs before it counts (noise gate)
-  // Shading: each sample also stands for itself under gains [shade_lo, shade_hi] of the light
-  // (Y scaled by g, U and V around 128 by g: a diffuse surface in less or more light), so the
-  // shaded half of a ball is its class though only its lit half was annotated. 1, 1 = off.
+  // Shading: each sample also stands for its luminance scaled by gains [shade_lo, shade_hi] at
+  // its own U and V, so the shaded half of a ball is its class even where only its lit half was
+  // annotated. Luminance only: on the nao-2009 dev balls the lower half is darker (Y ~140 -> 120)
+  // at the same chroma (|U, V| ~60), while scaling U and V too would reach the dark red of robot
+  // arms, whose hue is ~18 degrees off the ball's. 1, 1 = off.
   double shade_lo = 1.0, shade_hi = 1.0;
 };
 

@@ -49,8 +49,8 @@ void box_sum_axis(std::uint32_t* s, int axis, int r, Extent& e) {
   e.hi[axis] = out_hi;
 }
 
-// The shaded copies of a sample (ClassCalibration::shade_lo/hi): one per table step of Y
-// between the gains. Each carries a quarter of the sample's weight (at least 1), so a cell that
+// The shaded copies of a sample (ClassCalibration::shade_lo/hi): its Y times each gain, one
+// per table step of Y, U and V unchanged. Each carries a quarter of the sample's weight (at least 1), so a cell that
 // real samples of another class hold -- a dark red arm, the dim wall -- stays theirs: shading
 // only fills colours nobody annotated. Samples below the noise gate have no copies.
 template <class F>
@@ -61,7 +61,7 @@ void for_shades(const ColourSample& smp, const ClassCalibration& cc, F&& vote) {
   const std::uint32_t w = std::max<std::uint32_t>(1u, smp.count / 4);
   for (double g = cc.shade_lo; g <= cc.shade_hi + 1e-9; g += step) {
     if (std::abs(g - 1.0) < step / 2) continue;  // the sample itself
-    vote(Yuv{clamp_byte(g * y), clamp_byte(128.0 + g * u), clamp_byte(128.0 + g * v)}, w);
+    vote(Yuv{clamp_byte(g * y), clamp_byte(128.0 + u), clamp_byte(128.0 + v)}, w);
   }
 }
 
@@ -91,15 +91,28 @@ ColourTableStats ColourTable::build(const ColourCalibration& cal) {
         v = static_cast<std::uint32_t>(std::min<std::uint64_t>(std::uint64_t{v} + count, kBoxScore / 1024));
         e.add(c.y >> kShift, c.u >> kShift, c.v >> kShift);
       };
-      for (const ColourSample& smp : cc.samples) {
-        vote(smp.yuv, smp.count);
-        for_shades(smp, cc, vote);
-      }
+      for (const ColourSample& smp : cc.samples) vote(smp.yuv, smp.count);
       if (cc.min_count > 1) each_cell(e, [&](int i) { if (s[i] < cc.min_count) s[i] = 0; });
       // Radius in YUV units to cells: a sample claims its neighbours within radius/4 cells.
       const int r = (cc.radius + (1 << kShift) / 2) >> kShift;
       if (r > 0)
         for (int axis = 0; axis < 3; ++axis) box_sum_axis(s, axis, r, e);
+      // Shaded copies after the neighbourhood sum, each claiming its own cell and the adjacent
+      // ones only: spread by the full radius, a dark copy would cover a wide range of hues
+      // (chroma shrinks with the light) and take a red arm's dark colours.
+      for (const ColourSample& smp : cc.samples)
+        for_shades(smp, cc, [&](Yuv c, std::uint32_t count) {
+          const int y = c.y >> kShift, u = c.u >> kShift, v = c.v >> kShift;
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int du = -1; du <= 1; ++du)
+              for (int dv = -1; dv <= 1; ++dv) {
+                const int yy = y + dy, uu = u + du, vv = v + dv;
+                if (yy < 0 || uu < 0 || vv < 0 || yy >= kSide || uu >= kSide || vv >= kSide) continue;
+                std::uint32_t& sc = s[(yy << (2 * kBits)) | (uu << kBits) | vv];
+                sc = static_cast<std::uint32_t>(std::min<std::uint64_t>(std::uint64_t{sc} + count, kBoxScore / 1024));
+                e.add(yy, uu, vv);
+              }
+        });
     }
     for (const YuvBox& b : cc.boxes) {
       // A cell is claimed when any of its values lies in the box, so narrow boxes still count.

@@ -16,7 +16,7 @@ description: |
 size: [640, 240]
 frames: ../../../../shared/datasets/nao-2009/frames   # relative to this file
 classes:
-  orange: {radius: 8, min_count: 1}
+  orange: {radius: 8, min_count: 1, shade: [0.7, 1.15]}  # the ball's shaded lower half: Y down to 0.7 at its own chroma (colour_table.cpp)
   green: {radius: 4, min_count: 3}
   white: {radius: 8, min_count: 1}
   blue: {radius: 8, min_count: 3}

@@ -1373,6 +1373,7 @@ classes:
   orange:
     radius: 8
     min_count: 1
+    shade: [0.7, 1.15]
     yuv:  # [y, u, v, pixels]
       - [90, 98, 174, 1]
       - [90, 98, 178, 1]
