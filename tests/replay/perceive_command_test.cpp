@@ -49,7 +49,8 @@ TEST_F(PerceiveCommand, PrintsOneJsonLineAFrameInTheFramesOwnGrid) {
   const auto labels = read_labels();
   EXPECT_NEAR(a["ball"]["cx"].get<double>(), 2 * labels.at("bh2009_img008").cx + 0.5, 3.0);  // 640-wide grid
   EXPECT_NEAR(a["ball"]["cy"].get<double>(), labels.at("bh2009_img008").cy, 3.0);
-  EXPECT_NEAR(a["ball"]["x"].get<double>(), 2 * (a["ball"]["cx"].get<double>() + 0.5) / 640 - 1, 1e-6);
+  // Both are printed to 6 significant digits: cx ~170 to 1e-3 (2 / 640 of it in x), x to 1e-6.
+  EXPECT_NEAR(a["ball"]["x"].get<double>(), 2 * (a["ball"]["cx"].get<double>() + 0.5) / 640 - 1, 3e-6);
   EXPECT_TRUE(a["blue_goal"]["visible"]);
   EXPECT_TRUE(a["blue_goal"]["posts"].is_object());
   EXPECT_FALSE(a["yellow_goal"]["visible"]);
