@@ -71,26 +71,6 @@ void fit_cut_centre(const Blob& b, const ClassImage& img, const DetectorParams& 
 
 }  // namespace
 
-double unknown_around(const Blob& b, const ClassImage& img) {
-  // The ring is a quarter of the blob's size wide (at least one cell), just outside its box.
-  const int mx = std::max(1, (b.cx1 - b.cx0 + 1) / 4), my = std::max(1, (b.cy1 - b.cy0 + 1) / 4);
-  const int x0 = std::max(0, b.cx0 - mx), x1 = std::min(img.width - 1, b.cx1 + mx);
-  const int y0 = std::max(0, b.cy0 - my), y1 = std::min(img.height - 1, b.cy1 + my);
-  int total = 0, unknown = 0;
-  for (int y = y0; y <= y1; ++y) {
-    const bool inside_rows = y >= b.cy0 && y <= b.cy1;
-    for (int x = x0; x <= x1; ++x) {
-      if (inside_rows && x >= b.cx0 && x <= b.cx1) {
-        x = b.cx1;  // skip the box itself
-        continue;
-      }
-      ++total;
-      unknown += img.at(x, y) == ColourClass::None;
-    }
-  }
-  return total ? static_cast<double>(unknown) / total : 0.0;
-}
-
 BallVerdict judge_ball(const Blob& b, const ClassImage& img, const Horizon& hz, const DetectorParams& p) {
   if (b.pixels < p.ball_min_pixels) return BallVerdict::TooSmall;
   const double area = static_cast<double>(img.image_width) * img.image_height;

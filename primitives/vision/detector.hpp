@@ -14,11 +14,6 @@ namespace activa::perception {
 // Why a blob is not the ball; Ok when it is one. Exposed so tests and tools can say why.
 enum class BallVerdict { Ok, TooSmall, TooBig, TooSparse, NotRound, AboveHorizon, AmidUnknown, TooSmallForRow };
 
-// Fraction of the cells in a ring around the blob's box that no class claims. A ball lies on
-// carpet or lines; the orange-looking specks on a red robot arm sit amid the arm's unclassified
-// colour.
-double unknown_around(const Blob& b, const ClassImage& img);
-
 BallVerdict judge_ball(const Blob& b, const ClassImage& img, const Horizon& hz, const DetectorParams& p);
 bool judge_goal(const Blob& b, const Horizon& hz, const DetectorParams& p);
 bool judge_any_ball(const Blob& b, const ClassImage& img, const Horizon& hz, const DetectorParams& p);

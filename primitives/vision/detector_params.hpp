@@ -31,7 +31,7 @@ struct DetectorParams {
   double ball_max_aspect = 1.8;       // long side / short side, for a ball not cut by a border
   double ball_horizon_margin = 4.0;   // pixels: the centre may be this far above the horizon
   double ball_max_fill = 0.5;         // a ball blob covering more of the image than this is a wall
-  double ball_max_unknown_around = 0.5;  // see unknown_around() in detector.hpp
+  double ball_max_unknown_around = 0.5;  // unclassified share of the ring (ball_surroundings.hpp)
   // Issue 18 (ball_surroundings.hpp, ball_size.hpp): a ball with carpet or line under it (this
   // share of the band below) may stand amid more unclassified colour -- the net, the wall, a
   // robot's legs -- up to ball_max_unknown_on_ground.
