@@ -15,6 +15,8 @@
 #       radius: 12           # YUV units: each sample claims the values within this distance
 #                            #   per channel (default 8)
 #       min_count: 1         # a value needs this many sample pixels to count (noise gate)
+#       shade: [0.7, 1.15]   # each sample also counts at its Y times these gains (U, V kept):
+#                            #   the shaded and the lit side of a ball (default [1, 1]: off)
 #   detector:                # the blob rules' thresholds for this venue (paper 6.2's
 #     subsample: [2, 2]      #   "recognition values"); names as in detector_params.hpp
 #     ball_min_pixels: 12
