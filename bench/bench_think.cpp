@@ -1,0 +1,65 @@
+// The forward player's think part (issue 17): what all the YAML state machines cost per 30 Hz
+// cycle of play (a camera frame's worth of decisions), in the simulator's closed loop from a
+// copy of behaviors/. The engine's own per-body cost clock measures the machines' steps, so the
+// simulator, the perception and the other primitives are not counted.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "engine/core/engine.hpp"
+#include "engine/language/fsm_component.hpp"
+#include "platform/sim/scenario.hpp"
+#include "platform/sim/simulator.hpp"
+#include "tools/runner/engine_host.hpp"
+
+namespace {
+
+using namespace activa;
+namespace fs = std::filesystem;
+
+// Nanoseconds the YAML machines' bodies took so far, by the engine's cost clock.
+Nanos machines_cost(const Engine& engine, int& machines) {
+  Nanos total = 0;
+  machines = 0;
+  for (const auto& c : engine.components())
+    if (dynamic_cast<const FsmComponent*>(c.get())) {
+      total += c->stats().total;
+      ++machines;
+    }
+  return total;
+}
+
+// One iteration is 1/30 s of play (the engine runs at 100 Hz, each machine at its own rate);
+// its time is what the machines cost in it. The same seeded start every repetition, so every
+// build plays the same game while its decisions are the same.
+void BM_PlayerThinkPer30HzCycle(benchmark::State& state) {
+  const fs::path dir = fs::temp_directory_path() / "activa-bench-think";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy(ACTIVA_SOURCE_DIR "/behaviors", dir / "behaviors");
+  {
+    tools::EngineHost host{EngineOptions{100.0}};
+    if (has_errors(host.load_behaviors({(dir / "behaviors").string()}))) state.SkipWithError("the behaviours did not load");
+    auto sim = std::move(*platform::sim::Simulator::from_scenario(platform::random_start(3, 3600)).value);
+    host.attach(sim->robot());
+    host.start(*host.engine().find("Player"), 0);
+    int machines = 0;
+    double sim_until = 0;
+    for (auto _ : state) {
+      const Nanos before = machines_cost(host.engine(), machines);
+      for (sim_until += 1.0 / 30; sim->time() < sim_until;) {
+        host.cycle(seconds_to_nanos(sim->time()));
+        sim->step(0.01);
+      }
+      state.SetIterationTime(static_cast<double>(machines_cost(host.engine(), machines) - before) * 1e-9);
+    }
+    state.counters["machines"] = machines;
+    host.stop();
+  }
+  fs::remove_all(dir);
+}
+// 30 s of play a repetition: the approach, the search for the net and kicks.
+BENCHMARK(BM_PlayerThinkPer30HzCycle)->UseManualTime()->Iterations(900)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
