@@ -180,6 +180,7 @@ class Component {
   int output_index(std::string_view name) const;
   double input(int i) const { return inputs_[static_cast<std::size_t>(i)]; }
   double output(int i) const { return outputs_[static_cast<std::size_t>(i)]; }
+  const double* input_values() const { return inputs_.data(); }  // for readers of every input at once
   // A modulation, coerced to the port's domain. While the manager overrides the input, the
   // write is kept underneath (shown, and restored when the override is released).
   void set_input(int i, double v);

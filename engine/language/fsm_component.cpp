@@ -76,7 +76,7 @@ void FsmComponent::report(const FsmProgram::Expr& e, const std::string& what, co
 
 void FsmComponent::bind_state(const Context& ctx) {
   const FsmProgram& p = *program_;
-  if (!p.reads_state && !p.reads_state_time) return;
+  if (lua_stale_ || (!p.reads_state && !p.reads_state_time)) return;  // stale: bind() will bind it all
   lua_State* L = p.lua->state();
   lua_rawgeti(L, LUA_REGISTRYINDEX, p.lua->bound_ref());
   if (p.reads_state && state_ >= 0) {  // before the first state is entered it reads false
@@ -98,6 +98,7 @@ void FsmComponent::bind_state(const Context& ctx) {
 void FsmComponent::bind(const Context& ctx) {
   const FsmProgram& p = *program_;
   lua_State* L = p.lua->state();
+  lua_stale_ = false;
   for (const auto& b : p.bindings) {
     lua_rawgeti(L, LUA_REGISTRYINDEX, b.table_ref);
     lua_rawgeti(L, LUA_REGISTRYINDEX, b.key_ref);
@@ -118,8 +119,27 @@ void FsmComponent::bind(const Context& ctx) {
   bind_state(ctx);
 }
 
+NativeFrame FsmComponent::frame(const Context& ctx) const {
+  const FsmProgram& p = *program_;
+  NativeFrame f;
+  f.params = input_values();
+  f.vars = vars_.data();
+  f.outputs = p.native_sources.data();
+  f.state = state_ >= 0 ? &p.states[static_cast<std::size_t>(state_)].name : nullptr;
+  f.state_time = nanos_to_seconds(ctx.now() - entered_at_);
+  return f;
+}
+
+bool FsmComponent::native(const FsmProgram::Expr& e, const Context& ctx, NativeValue& out) {
+  if (e.native && e.native->eval(frame(ctx), out) == NativeExpr::Status::Value) return true;
+  // An error (Lua reports it, with its own message) or a case only Lua decides: run it there.
+  if (lua_stale_) bind(ctx);
+  return false;
+}
+
 bool FsmComponent::guard(const FsmProgram::Expr& e, const Context& ctx) {
   if (e.ref < 0) return false;
+  if (NativeValue v; native(e, ctx, v)) return v.truthy();
   lua_State* L = program_->lua->state();
   if (!program_->lua->call(e.ref, error_)) {
     report(e, error_, ctx);
@@ -229,6 +249,28 @@ void FsmComponent::apply_modulations(const Context& ctx) {
         a.target->set_input(m.input_index, m.value);
         continue;
       }
+      if (NativeValue r; m.expr.ref >= 0 && native(m.expr, ctx, r)) {
+        // As for a value from Lua, below.
+        double v = 0;
+        bool ok = true;
+        if (m.spec.type == PortType::Bool)
+          v = r.truthy() ? 1 : 0;
+        else if (r.is_number())
+          v = r.as_double();
+        else if (r.kind == NativeValue::Kind::Bool && m.spec.type == PortType::Number)
+          v = r.b ? 1 : 0;
+        else if (r.kind == NativeValue::Kind::String && m.spec.type == PortType::Enum)
+          ok = (v = m.spec.choice_index(r.str())) >= 0;
+        else
+          ok = false;
+        if (ok)
+          a.target->set_input(m.input_index, v);
+        else
+          report(m.expr, "gives a value that " + a.component + "." + m.input + " (" + std::string(m.spec.type_name()) +
+                             ") cannot take",
+                 ctx);
+        continue;
+      }
       if (m.expr.ref < 0 || !p.lua->call(m.expr.ref, error_)) {
         if (m.expr.ref >= 0) report(m.expr, error_, ctx);
         continue;  // the input keeps its previous value
@@ -260,7 +302,12 @@ void FsmComponent::apply_modulations(const Context& ctx) {
 
 void FsmComponent::step(const Context& ctx) {
   const FsmProgram& p = *program_;
-  bind(ctx);
+  // A file whose expressions all run natively binds its Lua tables only if one leaves a case
+  // to Lua (native()).
+  if (p.lua_each_step)
+    bind(ctx);
+  else
+    lua_stale_ = true;
   // Any-state transitions first, so a safety transition (Fallen) cannot be shadowed.
   bool fired = false;
   for (auto& v : any_values_) v = MachineStatus::kNotEvaluated;
@@ -295,6 +342,18 @@ void FsmComponent::step(const Context& ctx) {
   lua_State* L = p.lua->state();
   for (std::size_t i = 0; i < p.output_exprs.size(); ++i) {
     const auto& e = p.output_exprs[i];
+    // As for a value from Lua, below; a string for a number output is Lua's to convert.
+    if (NativeValue r; e.ref >= 0 && native(e, ctx, r) &&
+                       (r.kind != NativeValue::Kind::String || outputs()[i].type == PortType::Enum)) {
+      const PortSpec& spec = outputs()[i];
+      const double v = r.kind == NativeValue::Kind::Bool     ? (r.b ? 1 : 0)
+                       : r.kind == NativeValue::Kind::String ? spec.choice_index(r.str())
+                       : r.is_number()                       ? r.as_double()
+                                                             : 0;  // nil, as lua_tonumber reads it
+      set_output(static_cast<int>(i), spec.coerce(v));
+      continue;
+    }
+    if (lua_stale_) bind(ctx);
     if (e.ref < 0 || !p.lua->call(e.ref, error_)) {
       if (e.ref >= 0) report(e, error_, ctx);
       continue;
@@ -317,6 +376,7 @@ void FsmComponent::step(const Context& ctx) {
 std::shared_ptr<FsmProgram> FsmComponent::swap(std::shared_ptr<FsmProgram> program) {
   std::shared_ptr<FsmProgram> old = std::move(program_);
   program_ = std::move(program);
+  lua_stale_ = true;  // the new program's tables were never bound
   forced_ = -1;  // an index into the old program's states
   if (ports_of_ != program_.get()) adopt_ports(*program_);  // the caller did not: do it now
   set_default_rate(program_->rate_hz);

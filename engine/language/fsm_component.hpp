@@ -46,6 +46,10 @@ class FsmComponent : public Component {
   void declare_ports(const FsmProgram& program, const std::vector<double>* keep_params);
   void bind(const Context& ctx);
   void bind_state(const Context& ctx);
+  // What native expressions read now (the values bind() would give Lua).
+  NativeFrame frame(const Context& ctx) const;
+  // Evaluates `e` natively if it can; false when Lua must (then the Lua tables are bound).
+  bool native(const FsmProgram::Expr& e, const Context& ctx, NativeValue& out);
   bool guard(const FsmProgram::Expr& e, const Context& ctx);
   bool fires(const FsmProgram::Transition& t, Nanos& since, signed char& value, const Context& ctx);
   void enter(int s, const Context& ctx, const FsmProgram::Transition* via = nullptr);
@@ -79,6 +83,7 @@ class FsmComponent : public Component {
   std::vector<double> vars_;
   const FsmProgram* ports_of_ = nullptr;  // the program whose ports are declared
   std::string error_;  // reused buffer for Lua error messages
+  bool lua_stale_ = true;  // this step did not bind the Lua tables (every expression ran natively so far)
 };
 
 }  // namespace activa

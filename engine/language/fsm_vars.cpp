@@ -34,6 +34,24 @@ void FsmComponent::run_actions(const std::vector<FsmProgram::Action>& actions, c
       continue;
     }
     if (a.expr.ref < 0) continue;
+    if (NativeValue r; native(a.expr, ctx, r)) {  // as for a value from Lua, below
+      const PortSpec& spec = p.vars[i];
+      const bool is_string = r.kind == NativeValue::Kind::String;
+      const double v = spec.type == PortType::Number ? (r.is_number() ? spec.coerce(r.as_double()) : 0)
+                       : spec.type == PortType::Bool ? (r.kind == NativeValue::Kind::Bool && r.b ? 1 : 0)
+                                                     : (is_string ? spec.choice_index(r.str()) : -1);
+      const bool ok = spec.type == PortType::Number ? r.is_number()
+                      : spec.type == PortType::Bool ? r.kind == NativeValue::Kind::Bool
+                                                    : v >= 0;
+      if (ok)
+        set_var(i, v, &ctx);
+      else
+        report(a.expr,
+               "gives " + std::string(spec.type == PortType::Enum && is_string ? "a string that is not one of its values" : r.type_name()) +
+                   ", which var '" + spec.name + "' (" + std::string(spec.type_name()) + ") cannot take",
+               ctx, "the var keeps its value");
+      continue;
+    }
     if (!p.lua->call(a.expr.ref, error_)) {
       report(a.expr, error_, ctx, "the var keeps its value");
       continue;

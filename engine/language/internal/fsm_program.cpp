@@ -288,7 +288,65 @@ class Compiler {
       }
       bind(r.name, r.field);
     }
+    if (p_->lua->limits().native_expressions) e.native = NativeExpr::compile(text, native_names(visible));
+    if (!e.native) p_->lua_each_step = true;
     return e;
+  }
+
+  // The file's names as the sandbox resolves them, for the native subset: what a name means in
+  // Lua (a var, a param, an output, state) is what it means natively, and anything else --
+  // a helper, a library other than math, a name the lua: block redefined -- stays in Lua.
+  NativeNames native_names(const std::set<std::string>& visible) {
+    NativeNames n;
+    n.math = !find("math") && p_->var_index("math") < 0 && p_->lua->math_is_library();
+    n.bare = [this](std::string_view name, NativeLeaf& leaf) {
+      if (name == "state") {
+        leaf.from = NativeLeaf::From::State;
+        return true;
+      }
+      if (name == "state_time") {
+        leaf.from = NativeLeaf::From::StateTime;
+        return true;
+      }
+      const int v = p_->var_index(std::string(name));
+      if (v < 0 || !var_is_bound(v)) return false;
+      const PortSpec& spec = p_->vars[static_cast<std::size_t>(v)];
+      leaf = {NativeLeaf::From::Var, v, spec.type, spec.choices};
+      return true;
+    };
+    n.field = [this, &visible](std::string_view name, std::string_view field, NativeLeaf& leaf) {
+      if (name == "params") {
+        for (std::size_t i = 0; i < p_->params.size(); ++i)
+          if (p_->params[i].name == field) {
+            leaf = {NativeLeaf::From::Param, static_cast<int>(i), p_->params[i].type, p_->params[i].choices};
+            return true;
+          }
+        return false;
+      }
+      const std::string component(name);
+      if (globals_.count(component) || !visible.count(component)) return false;
+      const ComponentInfo* c = find(component);
+      const PortSpec* o = c ? c->output(std::string(field)) : nullptr;
+      if (!o) return false;
+      for (std::size_t i = 0; i < p_->bindings.size(); ++i)
+        if (p_->bindings[i].component == component && p_->bindings[i].output == field) {
+          leaf = {NativeLeaf::From::Output, static_cast<int>(i), o->type, o->choices};
+          return true;
+        }
+      return false;
+    };
+    return n;
+  }
+
+  // A var's name reaches its value in Lua unless a library name took it when the load ended
+  // (seal() moves the library next to the vars): then the expression reads the library's.
+  bool var_is_bound(int v) {
+    lua_State* L = p_->lua->state();
+    lua_rawgeti(L, LUA_REGISTRYINDEX, p_->lua->bound_ref());
+    lua_rawgeti(L, LUA_REGISTRYINDEX, p_->var_key_refs[static_cast<std::size_t>(v)]);
+    const int type = lua_rawget(L, -2);
+    lua_pop(L, 2);
+    return type == LUA_TNUMBER || type == LUA_TBOOLEAN || type == LUA_TSTRING;
   }
 
   void bind(const std::string& comp, const std::string& out) {
@@ -653,7 +711,9 @@ bool FsmProgram::link(Engine& engine, Diagnostics& diags) {
         }
       }
     }
-  for (auto& b : bindings) {
+  native_sources.assign(bindings.size(), NativeSource{});
+  for (std::size_t i = 0; i < bindings.size(); ++i) {
+    auto& b = bindings[i];
     b.target = engine.find(b.component);
     b.index = b.target ? b.target->output_index(b.output) : -1;
     if (b.index < 0) {
@@ -662,6 +722,8 @@ bool FsmProgram::link(Engine& engine, Diagnostics& diags) {
     } else if (b.target->outputs()[static_cast<std::size_t>(b.index)].choices.size() != b.choice_refs.size()) {
       diags.push_back(error_at(m, b.component + "." + b.output + " has other choices in the engine than when compiled"));
       ok = false;
+    } else {
+      native_sources[i] = {b.target, b.index};
     }
   }
   return ok;

@@ -14,6 +14,7 @@
 #include "engine/core/component.hpp"
 #include "engine/files/diagnostic.hpp"
 #include "engine/language/internal/lua_sandbox.hpp"
+#include "engine/language/internal/native_expr.hpp"
 
 namespace activa {
 
@@ -22,6 +23,9 @@ class Engine;
 struct FsmProgram {
   struct Expr {
     int ref = -1;
+    // The same expression as a native tree, when it is in the subset (native_expr.hpp); the
+    // Lua function stays, for what the tree leaves to Lua (errors, strings Lua may coerce).
+    std::shared_ptr<const NativeExpr> native;
     std::string text;
     SourceMark mark;
     mutable bool reported = false;  // run-time failures are reported once per expression
@@ -74,6 +78,11 @@ struct FsmProgram {
     int key_ref = -1;    // the field name, as a Lua string
     std::vector<int> choice_refs;  // an enum output's choices, as Lua strings
   };
+  // Where native expressions read each binding's output (one per binding, set by link()).
+  std::vector<NativeSource> native_sources;
+  // Some expression runs in Lua at every evaluation: each step binds the Lua tables. When none
+  // does, a step binds them only if a native expression leaves a case to Lua.
+  bool lua_each_step = false;
 
   std::string file;
   std::string component;

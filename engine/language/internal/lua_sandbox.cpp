@@ -49,6 +49,8 @@ LuaSandbox::LuaSandbox(Limits limits) : limits_(limits) {
         lua_newtable(L);  // the environment
         const int env = lua_gettop(L);
         open_sandbox_library(L, env);
+        lua_getfield(L, env, "math");
+        math_ref_ = luaL_ref(L, LUA_REGISTRYINDEX);
         lua_newtable(L);  // the bound names: params and state from the start, components at compile
         const int bound = lua_gettop(L);
         lua_newtable(L);  // the params, behind a read-only view
@@ -231,6 +233,25 @@ bool LuaSandbox::call(int ref, std::string& error) {
   lua_rawgeti(L_, LUA_REGISTRYINDEX, ref);
   arm(limits_.wall_time);  // re-armed every call
   return finish(lua_pcall(L_, 0, 1, 0), error);
+}
+
+bool LuaSandbox::math_is_library() const {
+  if (math_ref_ < 0) return false;
+  const char* name = "math";
+  // As an expression looks it up: the environment, then (through its __index) the bound table.
+  lua_rawgeti(L_, LUA_REGISTRYINDEX, env_ref_);
+  lua_pushstring(L_, name);  // already interned by the library: allocates nothing
+  if (lua_rawget(L_, -2) == LUA_TNIL) {
+    lua_pop(L_, 1);
+    lua_rawgeti(L_, LUA_REGISTRYINDEX, bound_ref_);
+    lua_pushstring(L_, name);
+    lua_rawget(L_, -2);
+    lua_remove(L_, -2);
+  }
+  lua_rawgeti(L_, LUA_REGISTRYINDEX, math_ref_);
+  const bool same = lua_rawequal(L_, -1, -2) != 0;
+  lua_pop(L_, 3);
+  return same;
 }
 
 void LuaSandbox::release(int ref) {

@@ -34,6 +34,9 @@ class LuaSandbox {
     int instructions = limits::kInstructionsPerCall;  // per call
     Nanos wall_time = limits::kWallTimePerCall;        // per call, C library functions included
     CostClock clock = &tsc_nanos;                      // what measures it (tests inject their own)
+    // Expressions of the native subset (native_expr.hpp) run without entering Lua; false keeps
+    // every expression in Lua: the baseline the differential tests and benchmarks compare with.
+    bool native_expressions = true;
   };
   explicit LuaSandbox(Limits limits);
   LuaSandbox() : LuaSandbox(Limits{}) {}
@@ -46,6 +49,9 @@ class LuaSandbox {
   int env_ref() const { return env_ref_; }      // the environment: the library and the file's globals
   int bound_ref() const { return bound_ref_; }  // the names the engine binds (see above)
   int params_ref() const { return params_ref_; }  // the table behind the params view
+  // Whether `math`, as expressions see it, is still the library's (a file may define its own):
+  // what lets math.abs(...) run natively.
+  bool math_is_library() const;
 
   // Runs a chunk of helper definitions (functions shared by a file's expressions) in the
   // sandbox environment. `line` is where the chunk starts in the file, so Lua's messages carry
@@ -105,6 +111,7 @@ class LuaSandbox {
   int env_ref_ = -1;
   int bound_ref_ = -1;
   int params_ref_ = -1;
+  int math_ref_ = -1;  // the library's math view, as it was installed
   bool out_of_memory_ = false;
   bool sealed_ = false;
   // The running call: hook firings left before the instruction limit, and its deadline
