@@ -9,6 +9,7 @@
 #include "engine/core/engine.hpp"
 #include "engine/language/fsm_component.hpp"
 #include "engine/language/internal/lua_sandbox.hpp"
+#include "engine/language/internal/native_expr.hpp"
 
 namespace {
 
@@ -40,6 +41,30 @@ void BM_LuaBareGuardCall(benchmark::State& state) {
 }
 BENCHMARK(BM_LuaBareGuardCall);
 
+// The same guard natively (issue 17: <= 20 ns), reading a number output of another component.
+void BM_NativeGuard(benchmark::State& state) {
+  HeadLike head;
+  NativeNames names;
+  names.math = true;
+  names.field = [](std::string_view name, std::string_view field, NativeLeaf& leaf) {
+    if (name != "HeadLike" || field != "pan_deg") return false;
+    leaf = {NativeLeaf::From::Output, 0, PortType::Number, {}};
+    return true;
+  };
+  const auto guard = NativeExpr::compile("math.abs(HeadLike.pan_deg) > 35 and HeadLike.pan_deg < 90", names);
+  if (!guard) state.SkipWithError("not in the native subset");
+  const NativeSource source{&head, head.output_index("pan_deg")};
+  NativeFrame frame;
+  frame.outputs = &source;
+  head.pan.set(12.0);
+  for (auto _ : state) {
+    NativeValue v;
+    benchmark::DoNotOptimize(guard->eval(frame, v));
+    benchmark::DoNotOptimize(v.truthy());
+  }
+}
+BENCHMARK(BM_NativeGuard);
+
 struct Files {
   std::filesystem::path dir;
   explicit Files(const char* name) : dir(std::filesystem::temp_directory_path() / name) {
@@ -62,22 +87,27 @@ std::string follow(int threshold) {
 }
 
 // One FSM step with one guard: binding the snapshot (an output, a param, state, state_time)
-// plus evaluating a typical guard. Reported per evaluation.
+// plus evaluating a typical guard. Reported per evaluation. Arg 1: the guard runs natively
+// (issue 17: <= 60 ns), 0: in Lua, as before.
 void BM_FsmStepOneGuard(benchmark::State& state) {
   Files f("activa-bench-guard");
   f.write("follow.yaml", follow(35));
   SimClock clock;
   Engine engine(clock, EngineOptions{100.0, false});
   engine.add(std::make_unique<HeadLike>());
-  BehaviorLibrary lib(engine, {f.dir.string()});
+  LuaSandbox::Limits limits;
+  limits.native_expressions = state.range(0) != 0;
+  BehaviorLibrary lib(engine, {f.dir.string()}, limits);
   if (has_errors(lib.load())) state.SkipWithError("load failed");
   FsmComponent* fsm = lib.find("Follow");
   engine.activate(*fsm);
   engine.cycle();
   const Context ctx(engine, engine.services(), clock.now(), 0);
+  if ((fsm->program().states[0].transitions[0].guard.native != nullptr) != limits.native_expressions)
+    state.SkipWithError("the guard did not compile as asked");
   for (auto _ : state) fsm->step(ctx);
 }
-BENCHMARK(BM_FsmStepOneGuard);
+BENCHMARK(BM_FsmStepOneGuard)->ArgName("native")->Arg(1)->Arg(0);
 
 // A set of behaviour files of the forward player's size, one of which is edited.
 void write_set(const Files& f, int threshold) {

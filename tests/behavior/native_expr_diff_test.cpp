@@ -68,8 +68,11 @@ struct Tally {
 
 // One evaluation both ways; the Lua function `ref` must be on the sandbox whose tables hold
 // the same inputs as `frame`.
+// `describe` names the inputs, for a failure's message only (building it each time would cost
+// more than the evaluations).
+template <class Describe>
 void compare(LuaSandbox& lua, int ref, const NativeExpr& native, const NativeFrame& frame, const std::string& text,
-             const std::string& inputs, Tally& tally) {
+             const Describe& describe, Tally& tally) {
   NativeValue n;
   const Status s = native.eval(frame, n);
   std::string error, keep;
@@ -81,18 +84,18 @@ void compare(LuaSandbox& lua, int ref, const NativeExpr& native, const NativeFra
   }
   if (s == Status::Error) {
     ++tally.errors;
-    EXPECT_FALSE(ok) << "`" << text << "` with " << inputs << ": native says error, Lua gives "
+    EXPECT_FALSE(ok) << "`" << text << "` with " << describe() << ": native says error, Lua gives "
                      << (ok ? show(from_lua(lua.state(), keep)) : "");
     if (ok) lua_pop(lua.state(), 1);
     return;
   }
   ++tally.values;
   if (!ok) {
-    ADD_FAILURE() << "`" << text << "` with " << inputs << ": native gives " << show(n) << ", Lua raises " << error;
+    ADD_FAILURE() << "`" << text << "` with " << describe() << ": native gives " << show(n) << ", Lua raises " << error;
     return;
   }
   const NativeValue l = from_lua(lua.state(), keep);
-  EXPECT_TRUE(same(n, l)) << "`" << text << "` with " << inputs << ": native " << show(n) << ", Lua " << show(l);
+  EXPECT_TRUE(same(n, l)) << "`" << text << "` with " << describe() << ": native " << show(n) << ", Lua " << show(l);
   lua_pop(lua.state(), 1);
 }
 
@@ -239,10 +242,11 @@ TEST(NativeExprDifferential, RandomExpressionsOfTheSubset) {
       frame.params = params;
       frame.state = state >= 0 ? &kStates[state] : nullptr;
       frame.state_time = state_time;
-      const std::string inputs = "n1=" + std::to_string(vars[0]) + " n2=" + std::to_string(vars[1]) + " b1=" +
-                                 std::to_string(vars[2]) + " e1=" + std::to_string(vars[3]) + " p1=" + std::to_string(params[0]) +
-                                 " g=" + std::to_string(params[1]) + " state=" + std::to_string(state) +
-                                 " state_time=" + std::to_string(state_time);
+      auto inputs = [&] {
+        return "n1=" + std::to_string(vars[0]) + " n2=" + std::to_string(vars[1]) + " b1=" + std::to_string(vars[2]) +
+               " e1=" + std::to_string(vars[3]) + " p1=" + std::to_string(params[0]) + " g=" + std::to_string(params[1]) +
+               " state=" + std::to_string(state) + " state_time=" + std::to_string(state_time);
+      };
       compare(lua, ref, *native, frame, text, inputs, tally);
       if (HasFailure()) return;  // the first difference is the one to read
     }
@@ -381,7 +385,7 @@ TEST(NativeExprDifferential, EveryShippedExpression) {
         frame.state = &p.states[static_cast<std::size_t>(state)].name;
         frame.state_time = state_time;
         compare(*p.lua, e->ref, *e->native, frame, p.file + ": " + e->text,
-                inputs + "state=" + *frame.state + " state_time=" + std::to_string(state_time), tally);
+                [&] { return inputs + "state=" + *frame.state + " state_time=" + std::to_string(state_time); }, tally);
         if (HasFailure()) return;
       }
     }

@@ -195,7 +195,7 @@ NativeValue NativeExpr::read(const NativeLeaf& leaf, const NativeFrame& f) const
 }
 
 NativeExpr::Status NativeExpr::eval(const NativeFrame& frame, NativeValue& out) const {
-  return eval(root_, frame, out);
+  return operand(root_, frame, out);
 }
 
 NativeExpr::Status NativeExpr::eval(int index, const NativeFrame& f, NativeValue& out) const {
@@ -206,30 +206,34 @@ NativeExpr::Status NativeExpr::eval(int index, const NativeFrame& f, NativeValue
     case Op::Const: out = n.value; return Status::Value;
     case Op::Leaf: out = read(leaves_[static_cast<std::size_t>(n.leaf)], f); return Status::Value;
     case Op::And:
-      if ((s = eval(n.a, f, out)) != Status::Value || !out.truthy()) return s;
-      return eval(n.b, f, out);
+      if ((s = operand(n.a, f, out)) != Status::Value || !out.truthy()) return s;
+      return operand(n.b, f, out);
     case Op::Or:
-      if ((s = eval(n.a, f, out)) != Status::Value || out.truthy()) return s;
-      return eval(n.b, f, out);
+      if ((s = operand(n.a, f, out)) != Status::Value || out.truthy()) return s;
+      return operand(n.b, f, out);
     case Op::Not:
-      if ((s = eval(n.a, f, a)) != Status::Value) return s;
+      if ((s = operand(n.a, f, a)) != Status::Value) return s;
       out = NativeValue::boolean(!a.truthy());
       return s;
     case Op::Neg:
-      if ((s = eval(n.a, f, a)) != Status::Value) return s;
+      if ((s = operand(n.a, f, a)) != Status::Value) return s;
       if (a.kind == Kind::Int) out = NativeValue::integer(wrap(0u - static_cast<std::uint64_t>(a.i)));
       else if (a.kind == Kind::Float) out = NativeValue::number(-a.f);
       else return not_a_number(a);
       return s;
     case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::IDiv: case Op::Mod: case Op::Pow:
-      if ((s = eval(n.a, f, a)) != Status::Value || (s = eval(n.b, f, b)) != Status::Value) return s;
+      if ((s = operand(n.a, f, a)) != Status::Value || (s = operand(n.b, f, b)) != Status::Value) return s;
       return arith(n.op, a, b, out);
     case Op::Eq: case Op::Ne:
-      if ((s = eval(n.a, f, a)) != Status::Value || (s = eval(n.b, f, b)) != Status::Value) return s;
+      if ((s = operand(n.a, f, a)) != Status::Value || (s = operand(n.b, f, b)) != Status::Value) return s;
       out = NativeValue::boolean(equal(a, b) == (n.op == Op::Eq));
       return s;
     case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: {
-      if ((s = eval(n.a, f, a)) != Status::Value || (s = eval(n.b, f, b)) != Status::Value) return s;
+      if ((s = operand(n.a, f, a)) != Status::Value || (s = operand(n.b, f, b)) != Status::Value) return s;
+      if (a.kind == Kind::Float && b.kind == Kind::Float) {  // ports' numbers: the common case
+        out = NativeValue::boolean(n.op == Op::Lt ? a.f < b.f : n.op == Op::Le ? a.f <= b.f : n.op == Op::Gt ? b.f < a.f : b.f <= a.f);
+        return s;
+      }
       if (!a.is_number() || !b.is_number())  // two strings: ordered by the locale (strcoll)
         return a.kind == Kind::String && b.kind == Kind::String ? Status::Lua : Status::Error;
       // Lua turns a > b into b < a, and a >= b into b <= a.
@@ -238,7 +242,7 @@ NativeExpr::Status NativeExpr::eval(int index, const NativeFrame& f, NativeValue
       return s;
     }
     case Op::Abs: case Op::Floor: case Op::Ceil: case Op::Rad: case Op::Deg: {
-      if ((s = eval(args_[static_cast<std::size_t>(n.a)], f, a)) != Status::Value) return s;
+      if ((s = operand(args_[static_cast<std::size_t>(n.a)], f, a)) != Status::Value) return s;
       if (!a.is_number()) return not_a_number(a);  // "bad argument #1 to 'abs' (number expected, got nil)"
       switch (n.op) {
         case Op::Abs:
@@ -255,9 +259,9 @@ NativeExpr::Status NativeExpr::eval(int index, const NativeFrame& f, NativeValue
     case Op::Min: case Op::Max: {
       // lmathlib.c math_min/max: one argument comes back as it is, whatever it is; more are
       // ordered with `<` (the first least, or greatest, kept as it is, an integer or a float).
-      if ((s = eval(args_[static_cast<std::size_t>(n.a)], f, out)) != Status::Value) return s;
+      if ((s = operand(args_[static_cast<std::size_t>(n.a)], f, out)) != Status::Value) return s;
       for (int k = 1; k < n.b; ++k) {
-        if ((s = eval(args_[static_cast<std::size_t>(n.a + k)], f, b)) != Status::Value) return s;
+        if ((s = operand(args_[static_cast<std::size_t>(n.a + k)], f, b)) != Status::Value) return s;
         if (!out.is_number() || !b.is_number())
           return out.kind == Kind::String && b.kind == Kind::String ? Status::Lua : Status::Error;
         if (n.op == Op::Min ? less(b, out) : less(out, b)) out = b;

@@ -129,6 +129,19 @@ class NativeExpr {
 
  private:
   Status eval(int node, const NativeFrame& f, NativeValue& out) const;
+  // An operand: constants and names without a call, which is most of a guard's nodes.
+  Status operand(int node, const NativeFrame& f, NativeValue& out) const {
+    const Node& n = nodes_[static_cast<std::size_t>(node)];
+    if (n.op == Op::Const) {
+      out = n.value;
+      return Status::Value;
+    }
+    if (n.op == Op::Leaf) {
+      out = read(leaves_[static_cast<std::size_t>(n.leaf)], f);
+      return Status::Value;
+    }
+    return eval(node, f, out);
+  }
   NativeValue read(const NativeLeaf& leaf, const NativeFrame& f) const;
 
   std::vector<Node> nodes_;
