@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <ctime>
 
 #include "engine/core/engine.hpp"
 #include "engine/language/fsm_component.hpp"
@@ -30,17 +31,31 @@ Nanos machines_cost(const Engine& engine, int& machines) {
   return total;
 }
 
+// The engine's cost clock for this benchmark: CPU time of the thread, so a body preempted on a
+// shared machine counts only what it ran (reading it costs a system call, ~0.1-0.3 us a body,
+// the same for either build).
+Nanos thread_cpu() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<Nanos>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
 // One iteration is 1/30 s of play (the engine runs at 100 Hz, each machine at its own rate);
-// its time is what the machines cost in it. The same seeded start every repetition, so every
-// build plays the same game while its decisions are the same.
+// its time is what the machines' bodies cost in it. The same seeded start every repetition, so
+// every build plays the same game while its decisions are the same. Arg 1: expressions of the
+// native subset run natively (issue 17), 0: all in Lua, as before.
 void BM_PlayerThinkPer30HzCycle(benchmark::State& state) {
   const fs::path dir = fs::temp_directory_path() / "activa-bench-think";
   fs::remove_all(dir);
   fs::create_directories(dir);
   fs::copy(ACTIVA_SOURCE_DIR "/behaviors", dir / "behaviors");
   {
-    tools::EngineHost host{EngineOptions{100.0}};
-    if (has_errors(host.load_behaviors({(dir / "behaviors").string()}))) state.SkipWithError("the behaviours did not load");
+    EngineOptions options{100.0};
+    options.cost_clock = &thread_cpu;
+    tools::EngineHost host{options};
+    LuaSandbox::Limits limits;
+    limits.native_expressions = state.range(0) != 0;
+    if (has_errors(host.load_behaviors({(dir / "behaviors").string()}, limits))) state.SkipWithError("the behaviours did not load");
     auto sim = std::move(*platform::sim::Simulator::from_scenario(platform::random_start(3, 3600)).value);
     host.attach(sim->robot());
     host.start(*host.engine().find("Player"), 0);
@@ -60,6 +75,6 @@ void BM_PlayerThinkPer30HzCycle(benchmark::State& state) {
   fs::remove_all(dir);
 }
 // 30 s of play a repetition: the approach, the search for the net and kicks.
-BENCHMARK(BM_PlayerThinkPer30HzCycle)->UseManualTime()->Iterations(900)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlayerThinkPer30HzCycle)->ArgName("native")->Arg(1)->Arg(0)->UseManualTime()->Iterations(900)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -302,12 +302,10 @@ void FsmComponent::apply_modulations(const Context& ctx) {
 
 void FsmComponent::step(const Context& ctx) {
   const FsmProgram& p = *program_;
-  // A file whose expressions all run natively binds its Lua tables only if one leaves a case
-  // to Lua (native()).
-  if (p.lua_each_step)
-    bind(ctx);
-  else
-    lua_stale_ = true;
+  // The Lua tables are bound when the first expression that runs in Lua needs them
+  // (native()): a step whose expressions all ran natively binds nothing. Nothing else runs
+  // during the step, so binding later in it binds the same values.
+  lua_stale_ = true;
   // Any-state transitions first, so a safety transition (Fallen) cannot be shadowed.
   bool fired = false;
   for (auto& v : any_values_) v = MachineStatus::kNotEvaluated;

@@ -24,8 +24,8 @@ EngineHost::~EngineHost() {
   stop();
 }
 
-Diagnostics EngineHost::load_behaviors(std::vector<std::string> paths) {
-  library_ = std::make_unique<BehaviorLibrary>(engine_, std::move(paths));
+Diagnostics EngineHost::load_behaviors(std::vector<std::string> paths, LuaSandbox::Limits lua_limits) {
+  library_ = std::make_unique<BehaviorLibrary>(engine_, std::move(paths), lua_limits);
   return library_->load();
 }
 

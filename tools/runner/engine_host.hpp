@@ -19,6 +19,7 @@
 #include "engine/core/engine.hpp"
 #include "engine/core/introspection.hpp"
 #include "engine/files/diagnostic.hpp"
+#include "engine/language/behavior_library.hpp"
 
 namespace activa {
 class BehaviorLibrary;
@@ -48,7 +49,8 @@ class EngineHost {
   const Clock& clock() const { return clock_; }
 
   // Reads, checks and adds behaviour files (folders or files). On errors nothing is added.
-  Diagnostics load_behaviors(std::vector<std::string> paths);
+  // `lua_limits`: the files' sandboxes (and whether their expressions may run natively).
+  Diagnostics load_behaviors(std::vector<std::string> paths, LuaSandbox::Limits lua_limits = {});
   BehaviorLibrary* library() { return library_.get(); }  // null until load_behaviors()
   // Reloads edited behaviour files in a thread of their own; a checked set is swapped in at the
   // start of the next cycle. `report` gets every reload's diagnostics (on that thread).

@@ -289,7 +289,6 @@ class Compiler {
       bind(r.name, r.field);
     }
     if (p_->lua->limits().native_expressions) e.native = NativeExpr::compile(text, native_names(visible));
-    if (!e.native) p_->lua_each_step = true;
     return e;
   }
 

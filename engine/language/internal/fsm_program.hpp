@@ -80,9 +80,7 @@ struct FsmProgram {
   };
   // Where native expressions read each binding's output (one per binding, set by link()).
   std::vector<NativeSource> native_sources;
-  // Some expression runs in Lua at every evaluation: each step binds the Lua tables. When none
-  // does, a step binds them only if a native expression leaves a case to Lua.
-  bool lua_each_step = false;
+
 
   std::string file;
   std::string component;
