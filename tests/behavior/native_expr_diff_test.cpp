@@ -30,7 +30,9 @@ NativeValue from_lua(lua_State* L, std::string& keep) {
     case LUA_TNUMBER:
       return lua_isinteger(L, -1) ? NativeValue::integer(lua_tointeger(L, -1)) : NativeValue::number(lua_tonumber(L, -1));
     case LUA_TSTRING: keep = lua_tostring(L, -1); return NativeValue::string(keep);
-    default: keep = luaL_typename(L, -1); return NativeValue::string("<" + keep + ">");  // never equal to a native value
+    default:  // a table or a function: never equal to a native value
+      keep = std::string("<") + luaL_typename(L, -1) + ">";
+      return NativeValue::string(keep);
   }
 }
 
