@@ -59,8 +59,14 @@ void BM_PlayerThinkPer30HzCycle(benchmark::State& state) {
     auto sim = std::move(*platform::sim::Simulator::from_scenario(platform::random_start(3, 3600)).value);
     host.attach(sim->robot());
     host.start(*host.engine().find("Player"), 0);
+    // 10 s of play first, untimed: the heap grows to its size there, so the page faults of a
+    // fresh process (counted as the thread's CPU) fall outside the measured bodies.
+    double sim_until = 10;
+    while (sim->time() < sim_until) {
+      host.cycle(seconds_to_nanos(sim->time()));
+      sim->step(0.01);
+    }
     int machines = 0;
-    double sim_until = 0;
     for (auto _ : state) {
       const Nanos before = machines_cost(host.engine(), machines);
       for (sim_until += 1.0 / 30; sim->time() < sim_until;) {
@@ -74,7 +80,7 @@ void BM_PlayerThinkPer30HzCycle(benchmark::State& state) {
   }
   fs::remove_all(dir);
 }
-// 30 s of play a repetition: the approach, the search for the net and kicks.
+// 30 s of play a repetition (after the first 10): the approach, the search for the net, kicks.
 BENCHMARK(BM_PlayerThinkPer30HzCycle)->ArgName("native")->Arg(1)->Arg(0)->UseManualTime()->Iterations(900)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
