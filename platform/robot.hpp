@@ -6,8 +6,11 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "platform/camera_settings.hpp"
 
 namespace activa::platform {
 
@@ -95,6 +98,22 @@ class Robot {
   virtual CameraId selected_camera() const = 0;
   virtual const Frame* latest_frame() const = 0;  // nullptr until a frame from the selected camera arrived
   virtual CameraIntrinsics intrinsics(CameraId id) const = 0;
+
+  // Camera settings (paper Fig. 27), per camera, in the Nao's units and ranges
+  // (platform/camera_settings.hpp). set_camera_settings answers "" when they are taken, else why
+  // not: a value out of range, or "not supported: ..." from a backend whose images cannot change
+  // (a log replay); then the settings in use stay. camera_settings() is what is in use, nullopt
+  // where there is nothing to set (camera_settings_support() says why; "" where there is).
+  virtual std::string set_camera_settings(CameraId id, const CameraSettings& s) {
+    (void)id;
+    (void)s;
+    return camera_settings_support();
+  }
+  virtual std::optional<CameraSettings> camera_settings(CameraId id) const {
+    (void)id;
+    return std::nullopt;
+  }
+  virtual std::string camera_settings_support() const { return "not supported: this backend has no camera settings"; }
 
   // Head: position targets, moved at the joints' maximum speed, clamped to the limits.
   virtual void set_head_target(double yaw, double pitch) = 0;

@@ -31,6 +31,7 @@ struct SimArgs {
   double frames_every = 0;
   std::string manager = "127.0.0.1:7070";
   std::string manager_token_file;
+  std::string camera_settings;  // the cameras' settings at start (the scenario's camera_settings: otherwise)
   double speed = -1;  // -1: real time with the Manager, as fast as it goes without
 };
 
@@ -55,6 +56,7 @@ int run(const SimArgs& a) {
     sc = platform::random_start(seed, a.duration);
     std::cout << "random start, seed " << seed << " (rerun with --seed " << seed << ")\n";
   }
+  if (!a.camera_settings.empty()) sc.camera_settings = std::filesystem::absolute(a.camera_settings).string();
   // The game: the scenario's own (a `game:` section), or the league's defaults with --game.
   const bool listen = a.gamecontroller == "listen";
   const bool simulated = !listen && (a.game || a.gamecontroller == "sim" || sc.game);
@@ -116,6 +118,8 @@ int run(const SimArgs& a) {
     m.listen = *manager_at;
     m.token_file = a.manager_token_file;
     m.calibration_dir = a.out + "/calibration";  // the Manager's colour calibrations
+    // The Manager's Save writes the settings back where they were read from, else beside the run.
+    m.camera_settings_file = !sc.camera_settings.empty() ? sc.camera_settings : a.out + "/camera_settings.yaml";
     m.speed = listen ? 1.0 : a.speed >= 0 ? a.speed : 1.0;  // a real GameController keeps the wall clock
     o.run.realtime = false;
     o.manager = m;
@@ -165,6 +169,8 @@ const CommandRegistrar reg([](CLI::App& app) {
   sub->add_option("--manager", a->manager, "the Manager's address ADDR:PORT (port 0: any free one), or off")
       ->capture_default_str();
   sub->add_option("--manager-token-file", a->manager_token_file, "read the Manager's token from this file (default: a random one)");
+  sub->add_option("--camera-settings", a->camera_settings,
+                  "camera settings YAML loaded at start (brightness, exposure, ...; default: the scenario's, else neutral)");
   sub->add_option("--speed", a->speed, "times real time (0: as fast as it goes); default 1 with the Manager, 0 without");
   sub->callback([a] { exit_code() = run(*a); });
 });

@@ -79,6 +79,8 @@ class ReplayRobot : public Robot {
   Sonar sonar() const override { return {}; }
   Bumpers bumpers() const override { return {}; }
   Eigen::Isometry3d camera_pose(CameraId id) const override;
+  // The frames were taken already: no setting can change them.
+  std::string camera_settings_support() const override { return "not supported: replay frames are fixed"; }
 
  private:
   ReplayOptions opts_;

@@ -27,7 +27,7 @@ Result<Scenario> parse_scenario(const std::string& text, const std::string& file
   if (!root) return r.result(Scenario{});
   Scenario s;
   s.file = file;
-  r.check_keys(root, {"seed", "duration", "robot", "ball", "events", "robot_config", "field_config", "sim_config", "game"});
+  r.check_keys(root, {"seed", "duration", "robot", "ball", "events", "robot_config", "field_config", "sim_config", "camera_settings", "game"});
   if (const YAML::Node seed = root["seed"]) {
     std::int64_t v = 0;
     const NumberProblem p = is_plain(seed) ? read_integer(seed.Scalar(), v) : NumberProblem::NotANumber;
@@ -100,6 +100,7 @@ Result<Scenario> parse_scenario(const std::string& text, const std::string& file
   s.robot_config = root["robot_config"] ? resolve(file, r.string(root, "robot_config")) : default_robot_config_path();
   s.field_config = root["field_config"] ? resolve(file, r.string(root, "field_config")) : default_field_config_path();
   s.sim_config = root["sim_config"] ? resolve(file, r.string(root, "sim_config")) : default_sim_params_path();
+  if (root["camera_settings"]) s.camera_settings = resolve(file, r.string(root, "camera_settings"));
   return r.result(std::move(s));
 }
 

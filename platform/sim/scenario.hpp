@@ -12,6 +12,7 @@
 //   robot_config: ../config/nao_v32.yaml   # optional, relative to this file
 //   field_config: ../config/field_spl2009.yaml
 //   sim_config: ../config/sim_default.yaml
+//   camera_settings: cameras.yaml           # optional: the cameras' settings at start (camera_settings_file.hpp)
 //   game: {ready_s: 45, events: [{t: 30, penalise: {penalty: pushing}}]}  # see game_script.hpp
 //
 // Errors come back as "file:line:col: error: ..." and include unknown keys (typos).
@@ -51,6 +52,7 @@ struct Scenario {
   Eigen::Vector2d ball_velocity = Eigen::Vector2d::Zero();
   std::vector<ScenarioEvent> events;  // sorted by time (stable: same-time events keep file order)
   std::string robot_config, field_config, sim_config;  // absolute or resolved paths
+  std::string camera_settings;  // resolved path; empty: the default (neutral) settings
   std::optional<GameScript> game;  // a game against the simulated GameController
 };
 

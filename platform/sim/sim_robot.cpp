@@ -399,6 +399,12 @@ void SimRobot::step_kicks(double h) {
   feet_valid_ = true;
 }
 
+std::string SimRobot::set_camera_settings(CameraId id, const CameraSettings& s) {
+  std::string why = check_camera_settings(s);
+  if (why.empty()) effects_[static_cast<int>(id)].set(s);
+  return why;
+}
+
 void SimRobot::update_camera() {
   const double now = world_.time();
   if (now + 1e-9 < next_frame_) return;
@@ -406,6 +412,7 @@ void SimRobot::update_camera() {
   while (next_frame_ <= now + 1e-9) next_frame_ += period;
   renderer_.render(world_T_camera(camera_), cfg_.camera(camera_).intrinsics, world_.ball().pos, world_.bodies(), body_,
                    frame_);
+  effects_[static_cast<int>(camera_)].apply(frame_);
   frame_.stamp = now;
   frame_.camera = camera_;
   frame_.seq = ++seq_counter_;

@@ -14,6 +14,7 @@
 #include "platform/sim/sim_params.hpp"
 #include "platform/kinematics.hpp"
 #include "platform/robot.hpp"
+#include "platform/sim/camera_effect.hpp"
 #include "platform/sim/renderer.hpp"
 #include "platform/sim/rng.hpp"
 #include "platform/sim/world.hpp"
@@ -51,6 +52,10 @@ class SimRobot : public Robot {
   Sonar sonar() const override;
   Bumpers bumpers() const override;
   Eigen::Isometry3d camera_pose(CameraId id) const override;
+  // The renderer applies them to the frames it makes from the next one on (camera_effect.hpp).
+  std::string set_camera_settings(CameraId id, const CameraSettings& s) override;
+  std::optional<CameraSettings> camera_settings(CameraId id) const override { return effect(id).settings(); }
+  std::string camera_settings_support() const override { return {}; }
 
   // --- Simulation (driven by the Simulator) ---
   // One physics sub-step of h seconds ending at world.time() + h; the world is stepped after.
@@ -71,6 +76,7 @@ class SimRobot : public Robot {
   Stance stance() const { return stance_; }
   const RobotConfig& config() const { return cfg_; }
   Renderer& renderer() { return renderer_; }
+  const CameraEffect& effect(CameraId id) const { return effects_[static_cast<int>(id)]; }
   Eigen::Isometry3d world_T_camera(CameraId id) const;
   Eigen::Vector3d body_velocity() const { return vel_; }  // robot frame: forward, left, turn
   FootSegment foot(bool left) const;                       // robot frame
@@ -90,6 +96,7 @@ class SimRobot : public Robot {
   std::size_t body_;
   Rng rng_;
   Renderer renderer_;
+  std::array<CameraEffect, 2> effects_;  // per CameraId
 
   // Joints
   std::vector<std::string> names_;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+
+#include "platform/camera_settings_file.hpp"
 
 namespace activa::platform::sim {
 namespace {
@@ -20,7 +23,16 @@ Result<std::unique_ptr<Simulator>> Simulator::from_scenario(const Scenario& sc) 
   auto setup = load_sim_setup(sc.robot_config, sc.field_config, sc.sim_config);
   out.diagnostics = setup.diagnostics;
   if (!setup.ok()) return out;
+  std::optional<CameraSettingsFile> cameras;
+  if (!sc.camera_settings.empty()) {
+    auto loaded = load_camera_settings(sc.camera_settings);
+    out.diagnostics.insert(out.diagnostics.end(), loaded.diagnostics.begin(), loaded.diagnostics.end());
+    if (!loaded.ok()) return out;  // refused, with its file:line:col reasons: the run does not start
+    cameras = *loaded.value;
+  }
   auto sim = std::make_unique<Simulator>(*setup.value, sc.seed);
+  if (cameras)
+    for (const CameraId id : {CameraId::Top, CameraId::Bottom}) sim->robot().set_camera_settings(id, (*cameras)[id]);
   sim->robot().set_pose(sc.robot_pose);
   sim->robot().set_head_angles(sc.head_yaw, sc.head_pitch);
   sim->world().place_ball(sc.ball, sc.ball_velocity);

@@ -68,6 +68,14 @@ const std::vector<BadCase>& cases() {
        "game_typo_key.yaml:5:43: error: unknown key 'sec' in penalise (expected one of: penalty, secs)", 1},
       {"scenario/game_hex_half.yaml", "game_hex_half.yaml:2:11: error: expected a number, found '0x258'" + kDecimal, 1},
       {"scenario/game_infinite_set.yaml", "game_infinite_set.yaml:3:10: error: expected a finite number, found '.inf'", 1},
+      {"camera/typo_key.yaml",
+       "typo_key.yaml:3:3: error: unknown key 'exposre' in top (expected one of: auto_exposure, auto_white_balance, "
+       "brightness, contrast, exposure, gain, hue, saturation, white_balance)",
+       1},
+      {"camera/out_of_range.yaml",
+       "out_of_range.yaml:3:9: error: 'gain' is 300, out of the camera's range [32, 255] (analogue gain in 32nds (32: 1x))",
+       1},
+      {"camera/not_whole.yaml", "not_whole.yaml:1:19: error: 'brightness' must be an integer", 2},
       {"door/billion_laughs.yaml",
        "billion_laughs.yaml:6:6: error: YAML anchors (&name) are not allowed: write the value out", 1},
       {"door/deep_nesting.yaml", "deep_nesting.yaml:5:37: error: lists and mappings nested deeper than 32 levels", 1},
@@ -178,6 +186,7 @@ TEST(UserFiles, KindsAreToldByExtensionAndTopLevelKeys) {
   EXPECT_EQ(kind_of("p.yaml", "physics_dt: 0.005\n"), FileKind::SimConfig);
   EXPECT_EQ(kind_of("player.yaml", "player_number: 2\nteam_number: 5\n"), FileKind::PlayerConfig);
   EXPECT_EQ(kind_of("g.yaml", "game: {half_s: 300}\n"), FileKind::Scenario);
+  EXPECT_EQ(kind_of("cam.yaml", "top: {exposure: 50}\n"), FileKind::CameraSettings);
   EXPECT_EQ(kind_of("x.yaml", "whatever: 1\n"), FileKind::Auto);
 }
 

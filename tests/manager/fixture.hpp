@@ -95,6 +95,7 @@ struct ManagedSim {
     m.token = kToken;
     m.server = o.server;
     m.heartbeat_s = o.heartbeat_s;
+    m.camera_settings_file = dir.file("camera_settings.yaml");  // where the camera settings' Save writes
     std::string error, note;
     session = host.serve_manager(m, o.simulator ? sim.get() : nullptr, o.simulator ? "sim" : "replay", error, note);
     ok = session != nullptr;

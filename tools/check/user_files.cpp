@@ -10,6 +10,7 @@
 #include "engine/language/behavior_check.hpp"
 #include "engine/language/behavior_test.hpp"
 #include "engine/language/catalogue.hpp"
+#include "platform/camera_settings_file.hpp"
 #include "platform/field_config.hpp"
 #include "platform/gamecontroller/player_config.hpp"
 #include "platform/movement_file.hpp"
@@ -37,7 +38,8 @@ const std::vector<std::pair<std::string, FileKind>>& kinds() {
       {"robot", FileKind::RobotConfig},
       {"field", FileKind::FieldConfig},
       {"sim", FileKind::SimConfig},
-      {"player", FileKind::PlayerConfig}};
+      {"player", FileKind::PlayerConfig},
+      {"camera-settings", FileKind::CameraSettings}};
   return k;
 }
 
@@ -72,6 +74,10 @@ Diagnostics check_scenario(const std::string& text, const std::string& path) {
   auto setup = platform::load_sim_setup(sc.value->robot_config, sc.value->field_config, sc.value->sim_config);
   Diagnostics d = std::move(sc.diagnostics);
   d.insert(d.end(), setup.diagnostics.begin(), setup.diagnostics.end());
+  if (!sc.value->camera_settings.empty()) {
+    const auto cams = platform::load_camera_settings(sc.value->camera_settings);
+    d.insert(d.end(), cams.diagnostics.begin(), cams.diagnostics.end());
+  }
   return d;
 }
 
@@ -115,7 +121,8 @@ FileKind kind_of(const std::string& path, const std::string& text) {
   if (any({"goal", "goals", "centre_circle_radius", "penalty_area"})) return FileKind::FieldConfig;
   if (any({"physics_dt", "colours", "image"})) return FileKind::SimConfig;
   if (any({"player_number", "team_number", "gamecontroller"})) return FileKind::PlayerConfig;
-  if (any({"events", "robot", "ball", "duration", "seed", "robot_config", "field_config", "sim_config", "game"}))
+  if (any({"top", "bottom"})) return FileKind::CameraSettings;
+  if (any({"events", "robot", "ball", "duration", "seed", "robot_config", "field_config", "sim_config", "camera_settings", "game"}))
     return FileKind::Scenario;
   return FileKind::Auto;
 }
@@ -167,6 +174,7 @@ CheckReport check_user_files(const std::vector<std::string>& paths, FileKind kin
       case FileKind::FieldConfig: found = platform::parse_field_config(t, f).diagnostics; break;
       case FileKind::SimConfig: found = platform::parse_sim_params(t, f).diagnostics; break;
       case FileKind::PlayerConfig: found = gamecontroller::parse_player_config(t, f).diagnostics; break;
+      case FileKind::CameraSettings: found = platform::parse_camera_settings(t, f).diagnostics; break;
     }
     d.insert(d.end(), found.begin(), found.end());
   }

@@ -1,7 +1,7 @@
 // `activa check`: every kind of file a user writes, checked exactly as the engine, the simulator
 // and Perception read it -- behaviour files (as one set: cycles across files), movement files
 // (against the default robot's joints), scenarios (and the configs they name), calibrations,
-// annotation files, robot, field, sim and player configs. Folders are searched recursively.
+// annotation files, robot, field, sim and player configs, camera settings. Folders are searched recursively.
 #pragma once
 
 #include <optional>
@@ -13,9 +13,9 @@
 
 namespace activa::tools {
 
-enum class FileKind { Auto, Behavior, BehaviorTest, Movement, Scenario, Calibration, Annotations, RobotConfig, FieldConfig, SimConfig, PlayerConfig };
+enum class FileKind { Auto, Behavior, BehaviorTest, Movement, Scenario, Calibration, Annotations, RobotConfig, FieldConfig, SimConfig, PlayerConfig, CameraSettings };
 
-// "auto", "behavior", "movement", "scenario", "calibration", "annotations", "robot", "field", "sim", "player".
+// "auto", "behavior", "movement", "scenario", "calibration", "annotations", "robot", "field", "sim", "player", "camera-settings".
 std::optional<FileKind> parse_file_kind(std::string_view name);
 const std::vector<std::string>& file_kind_names();
 

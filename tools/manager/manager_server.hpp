@@ -21,6 +21,7 @@ namespace activa::manager {
 
 class BehaviorStore;
 class CalibrationSession;
+class CameraPanel;
 class Debugger;
 class FrameTap;
 class GamePanel;
@@ -35,6 +36,7 @@ struct ServerParts {
   BehaviorStore* behaviors = nullptr;
   FrameTap* frames = nullptr;
   CalibrationSession* calibration = nullptr;  // colour calibration (with cameras)
+  CameraPanel* camera = nullptr;  // camera settings (with cameras)
   SimPanel* sim = nullptr;  // sim backend only
   GamePanel* game = nullptr;  // only where the engine has a GameController link
   Debugger* debugger = nullptr;  // breakpoints, pause and step (docs/manager-api.md)

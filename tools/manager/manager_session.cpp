@@ -13,6 +13,7 @@
 #include "primitives/calibration_swap.hpp"
 #include "primitives/motion_library.hpp"
 #include "tools/manager/calibration_session.hpp"
+#include "tools/manager/camera_panel.hpp"
 #include "tools/manager/behavior_store.hpp"
 #include "tools/manager/debugger.hpp"
 #include "tools/manager/frame_tap.hpp"
@@ -146,6 +147,17 @@ bool ManagerSession::start(std::string& error, std::string& note) {
       host_.engine.provide(swap);
     }
     calibration_ = std::make_unique<CalibrationSession>(options_.calibration_dir, swap);
+    // Camera settings reach the robot between two cycles, as every other command.
+    ManagerChannel* ch = &channel_;
+    camera_ = std::make_unique<CameraPanel>(
+        *host_.robot,
+        [ch](std::function<void()> f) {
+          ManagerCommand c;
+          c.kind = ManagerCommand::Kind::Host;
+          c.host = std::move(f);
+          ch->post(std::move(c));
+        },
+        options_.camera_settings_file);
   }
   if (host_.simulator) sim_ = std::make_unique<SimPanel>(*host_.simulator, options_.speed);
   // The game, wherever the host gave the engine a GameController link (and, in a simulated game,
@@ -163,6 +175,7 @@ bool ManagerSession::start(std::string& error, std::string& note) {
   parts.behaviors = store_.get();
   parts.frames = frames_.get();
   parts.calibration = calibration_.get();
+  parts.camera = camera_.get();
   parts.sim = sim_.get();
   parts.game = game_.get();
   parts.debugger = debugger_.get();

@@ -42,6 +42,7 @@ namespace activa::manager {
 
 class BehaviorStore;
 class CalibrationSession;
+class CameraPanel;
 class Debugger;
 class FrameTap;
 class GamePanel;
@@ -58,6 +59,7 @@ struct ManagerOptions {
   double heartbeat_s = 5;     // breakpoints and a pause are released when no client was heard for this long
   ServerOptions server;       // limits and time-outs (listen and token are taken from above)
   std::string calibration_dir;  // where the colour calibration session saves; empty: no saving
+  std::string camera_settings_file;  // where the camera settings' Save writes; empty: no saving
 };
 
 // The host's parts, on the control loop's thread. Everything but the engine is optional.
@@ -101,6 +103,7 @@ class ManagerSession {
   ManagerChannel& channel() { return channel_; }
   FrameTap* frames() { return frames_.get(); }
   CalibrationSession* calibration() { return calibration_.get(); }
+  CameraPanel* camera() { return camera_.get(); }
   SimPanel* sim() { return sim_.get(); }
   GamePanel* game() { return game_.get(); }
   MovementStore* movements() { return movements_.get(); }
@@ -115,6 +118,7 @@ class ManagerSession {
   std::unique_ptr<FrameTap> frames_;
   std::unique_ptr<perception::CalibrationSwap> own_swap_;  // provided if the host has none
   std::unique_ptr<CalibrationSession> calibration_;
+  std::unique_ptr<CameraPanel> camera_;
   std::unique_ptr<SimPanel> sim_;
   std::unique_ptr<GamePanel> game_;
   std::unique_ptr<Debugger> debugger_;

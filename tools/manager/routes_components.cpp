@@ -26,7 +26,7 @@ void ManagerServer::Impl::routes() {
            {"version", 1},
            {"backend", parts.backend},
            {"docs", "docs/manager-api.md"},
-           {"has", {{"behaviors", parts.behaviors != nullptr}, {"cameras", parts.frames != nullptr}, {"calibration", parts.calibration != nullptr}, {"sim", parts.sim != nullptr},
+           {"has", {{"behaviors", parts.behaviors != nullptr}, {"cameras", parts.frames != nullptr}, {"calibration", parts.calibration != nullptr}, {"camera_settings", parts.camera != nullptr}, {"sim", parts.sim != nullptr},
                    {"game", parts.game != nullptr},
                    {"movements", parts.movements != nullptr}, {"trial", parts.trial != nullptr},
                     {"joints", parts.joints != nullptr}}}});
@@ -39,6 +39,7 @@ void ManagerServer::Impl::routes() {
   sim_routes();
   game_routes();
   camera_routes();
+  camera_settings_routes();
   calibration_routes();
   stream_routes();
   debug_routes();

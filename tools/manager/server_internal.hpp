@@ -42,6 +42,7 @@ struct ManagerServer::Impl {
   void sim_routes();
   void game_routes();
   void camera_routes();
+  void camera_settings_routes();
   void calibration_routes();
   void stream_routes();
   void debug_routes();

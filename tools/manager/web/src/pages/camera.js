@@ -4,8 +4,10 @@
 // class, a brush size and a region-grow threshold, a click adds the pixels under the brush
 // (shift-click: a negative, class none), undo/redo, the segmentation preview after each stroke,
 // a strip of the session's frames, the table options, Apply (into the running Perception) and
-// Save (frames, annotations and the calibration `activa calibrate` regenerates).
+// Save (frames, annotations and the calibration `activa calibrate` regenerates); the camera's
+// settings (camera_settings.js).
 import { h, setText, fmt } from '../dom.js';
+import { CameraSettingsPanel } from './camera_settings.js';
 
 const CLASSES = ['orange', 'green', 'white', 'yellow', 'blue', 'none'];
 const SETTINGS = `# table options and detector thresholds (calibration format)
@@ -35,6 +37,7 @@ export class CameraPage {
     this.live = h('img.camera-image', { dataset: { role: 'live' }, alt: 'the camera image' });
     this.liveNote = h('p.hint', 'With an overlay: the image over its colour classes (or over itself), with the horizon, blobs and detections as ticked.');
     this.seen = h('p.summary', { dataset: { role: 'seen' } }, '–');
+    this.cameraSettings = new CameraSettingsPanel(app, this.camera);
 
     this.cls = h('select', { dataset: { role: 'class' } }, CLASSES.map((c) => h('option', { value: c }, c)));
     this.radius = h('input', { type: 'range', min: 0, max: 64, value: 4, dataset: { role: 'radius' },
@@ -54,7 +57,7 @@ export class CameraPage {
       h('div.toolbar', h('label', 'camera ', this.camera), this.layers.map(([k, box]) => h('label', box, ` ${k}`)), this.freezeBtn, this.stepBtn,
         h('span', 'frame ', this.seq),
         h('button.primary', { dataset: { role: 'take' }, onclick: () => this.take() }, 'Take frame')),
-      this.live, this.seen, this.liveNote,
+      this.live, this.seen, this.liveNote, this.cameraSettings.el,
       h('h2', 'colour calibration'),
       h('div.toolbar', h('label', 'class ', this.cls), h('label', 'brush ', this.radius, ' ', this.radiusText, ' px'),
         h('label', 'grow ', this.grow, ' YUV'),
@@ -76,6 +79,7 @@ export class CameraPage {
     this.shown = true;
     this.liveLoop();
     this.refresh();
+    this.cameraSettings.load();
     this.beat = setInterval(() => { if (this.frozen) this.app.api.post('/heartbeat').catch(() => {}); }, 2000);
   }
 

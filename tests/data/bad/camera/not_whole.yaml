@@ -1,0 +1,1 @@
+top: {brightness: 55.5, auto_exposure: yes}

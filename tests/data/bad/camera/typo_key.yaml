@@ -1,0 +1,3 @@
+top:
+  exposure: 60
+  exposre: 40

@@ -1,0 +1,92 @@
+// Camera settings on the Camera page (paper Fig. 27): in the simulator, a lower exposure set with
+// its slider darkens the live image the page shows (measured in the page, on the image itself);
+// on a replay the controls are disabled and the page says why.
+import { spawn } from 'node:child_process';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { test, expect, until, root, TOKEN } from './robot.mjs';
+
+test.use({ robotRoot: 'Inertial' });
+
+// The mean luminance of the live <img> as drawn (BT.601 from its RGB).
+function liveLuminance(page) {
+  return page.locator('[data-role=live]').evaluate((img) => {
+    const c = document.createElement('canvas');
+    c.width = img.naturalWidth;
+    c.height = img.naturalHeight;
+    const g = c.getContext('2d');
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    let sum = 0;
+    for (let i = 0; i < d.length; i += 4) sum += 0.299 * d[i] + 0.587 * d[i + 1] + 0.114 * d[i + 2];
+    return sum / (d.length / 4);
+  });
+}
+
+test('in the simulator, a lower exposure darkens the live image', async ({ page, robot, errors }) => {
+  // The camera Perception has selected delivers; show that one, with no overlay.
+  const { cameras } = await until(() => robot.get('/cameras'), (c) => c.cameras.some((x) => x.seq > 0), { what: 'a frame' });
+  const cam = cameras.find((x) => x.seq > 0).camera;
+  await page.goto(robot.pageUrl('camera'));
+  await page.locator('[data-role=camera]').selectOption(cam);
+  for (const k of ['classes', 'blobs', 'horizon', 'detections']) await page.locator(`[data-role=overlay-${k}]`).uncheck();
+  const live = page.locator('[data-role=live]');
+  await expect(live).toHaveAttribute('data-seq', /\d+/);
+  const panel = page.locator('[data-role=camera-settings]').locator('..');
+  await expect(panel).toHaveAttribute('data-supported', '1');
+  const exposure = page.locator('[data-role=camera-setting-exposure]');
+  await expect(exposure).toBeEnabled();
+  await expect(exposure).toHaveValue('100');
+  const before = await liveLuminance(page);
+
+  await exposure.fill('40');
+  await expect(panel).toHaveAttribute('data-changes', '1');
+  const set = await robot.get('/camera/settings');
+  expect(set.cameras[cam].exposure).toBe(40);
+  // The image follows: frames rendered after the change are about 0.4 as bright.
+  const after = await until(() => liveLuminance(page), (y) => y < 0.6 * before, { what: `the ${cam} image darker than ${before}` });
+  console.log(`camera settings: ${cam} camera mean luminance ${before.toFixed(1)} at exposure 100, ${after.toFixed(1)} at 40`);
+  expect(after).toBeGreaterThan(0.2 * before);
+
+  await page.locator('[data-role=camera-setting-auto_exposure]').check();
+  await expect(panel).toHaveAttribute('data-changes', '2');
+  await page.locator('[data-role=camera-settings-save]').click();
+  await expect(page.locator('[data-role=camera-settings-result]')).toContainText('saved');
+  expect(errors).toEqual([]);
+});
+
+test('on a replay the settings are disabled: its frames are fixed', async ({ page }) => {
+  const dir = mkdtempSync(join(tmpdir(), 'activa-camset-'));
+  writeFileSync(join(dir, 'token'), `${TOKEN}\n`);
+  // One grey-green 64x48 YUYV frame, looped.
+  const frame = Buffer.alloc(64 * 48 * 2);
+  for (let i = 0; i < frame.length; i += 4) frame.set([100, 110, 100, 120], i);
+  writeFileSync(join(dir, 'f.yuyv'), frame);
+  const bin = process.env.ACTIVA_BIN || join(root, 'build/activa');
+  const proc = spawn(bin, ['perceive', '--calibration', join(root, 'primitives/vision/calibration/sim.yaml'), '--size', '64x48',
+    '--manager', '127.0.0.1:0', '--manager-token-file', join(dir, 'token'), '--fps', '10', '--calibration-dir', join(dir, 'cal'),
+    join(dir, 'f.yuyv')], { cwd: root, stdio: ['ignore', 'pipe', 'pipe'] });
+  try {
+    const url = await new Promise((resolve, reject) => {
+      let out = '';
+      const timer = setTimeout(() => reject(new Error(`no manager URL:\n${out}`)), 20_000);
+      proc.stdout.on('data', (d) => {
+        out += d;
+        const m = /manager: (http:\/\/\S+\/)\?token=/.exec(out);
+        if (m) { clearTimeout(timer); resolve(m[1]); }
+      });
+      proc.on('exit', (c) => reject(new Error(`activa perceive exited (${c}):\n${out}`)));
+    });
+    await page.goto(`${url}?token=${TOKEN}#camera`);
+    const panel = page.locator('[data-role=camera-settings]').locator('..');
+    await expect(panel).toHaveAttribute('data-supported', '0');
+    await expect(page.locator('[data-role=camera-settings-reason]')).toContainText('not supported: replay frames are fixed');
+    await expect(page.locator('[data-role=camera-setting-exposure]')).toBeDisabled();
+    await expect(page.locator('[data-role=camera-setting-auto_white_balance]')).toBeDisabled();
+    await expect(page.locator('[data-role=camera-settings-save]')).toBeDisabled();
+  } finally {
+    proc.kill('SIGTERM');
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
