@@ -33,18 +33,18 @@ Means means(const Frame& f) {
   return m;
 }
 
-// The bottom camera's next frame with these settings (default: none changed), of a scene with
+// The bottom camera's `frames`-th frame with these settings (default: none changed), of a scene with
 // carpet, lines and the ball. No noise: the same scene renders the same pixels.
 Frame shot(const CameraSettings& s = {}, int frames = 1) {
   auto sim = make_sim();
-  SimRobot& r = sim->robot();
+  sim::SimRobot& r = sim->robot();
   r.set_pose(Eigen::Vector3d(0, 0, 0));
   r.set_head_angles(0.0, 0.2);
   r.select_camera(CameraId::Bottom);
   sim->world().place_ball(Eigen::Vector2d(0.4, 0.0), Eigen::Vector2d::Zero());
   EXPECT_EQ(r.set_camera_settings(CameraId::Bottom, s), "");
   std::uint64_t seen = 0;
-  for (int k = 0; k < 2000 && seen < static_cast<std::uint64_t>(frames) + 1; ++k) {
+  for (int k = 0; k < 2000 && seen < static_cast<std::uint64_t>(frames); ++k) {
     sim->step(0.01);
     if (const Frame* f = r.latest_frame()) seen = f->seq;
   }
@@ -53,7 +53,7 @@ Frame shot(const CameraSettings& s = {}, int frames = 1) {
 
 TEST(CameraEffect, TheDefaultsChangeNothing) {
   auto sim = make_sim();
-  SimRobot& r = sim->robot();
+  sim::SimRobot& r = sim->robot();
   r.select_camera(CameraId::Bottom);
   run(*sim, 0.3);
   const Frame plain = *r.latest_frame();
@@ -99,8 +99,8 @@ TEST(CameraEffect, HueTurnsTheChroma) {
 TEST(CameraEffect, ContrastAndBrightnessMoveTheLuminance) {
   const Means normal = means(shot());
   CameraSettings s;
-  s.brightness = 75;  // +20
-  EXPECT_NEAR(means(shot(s)).y, normal.y + 20, 1.0);
+  s.brightness = 45;  // -10 (darker, so that no line's white clips at 255)
+  EXPECT_NEAR(means(shot(s)).y, normal.y - 10, 0.5);
   s = CameraSettings{};
   s.contrast = 16;  // half the slope around 128
   EXPECT_NEAR(means(shot(s)).y, 128 + (normal.y - 128) / 2, 1.0);

@@ -85,7 +85,7 @@ TEST(CameraSettings, RangesAreChecked) {
 
 TEST(CameraSettings, TheSimulatorTakesValidSettingsAndKeepsItsOwnOnABadOne) {
   auto sim = make_sim();
-  SimRobot& r = sim->robot();
+  sim::SimRobot& r = sim->robot();
   EXPECT_EQ(r.camera_settings_support(), "");
   CameraSettings s;
   s.exposure = 50;
