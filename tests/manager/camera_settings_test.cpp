@@ -50,7 +50,7 @@ TEST(ManagerCameraSettings, ReadChangeAndSaveTheSimulatorsSettings) {
     SCOPED_TRACE(body);
     const manager::Answer r = m.client().put("/api/v1/camera/settings/top", body);
     EXPECT_EQ(r.status, 400) << r.body;
-    EXPECT_NE(r.body.find(why), std::string::npos) << r.body;
+    EXPECT_NE(r.json().value("error", std::string()).find(why), std::string::npos) << r.body;
   }
   EXPECT_EQ(m.client().put("/api/v1/camera/settings/left", R"({"exposure": 40})").status, 404);
   EXPECT_EQ(m.client("not-the-token").put("/api/v1/camera/settings/top", R"({"exposure": 40})").status, 401);
