@@ -53,7 +53,9 @@ test('in the simulator, a lower exposure darkens the live image', async ({ page,
   await expect(panel).toHaveAttribute('data-changes', '2');
   await page.locator('[data-role=camera-settings-save]').click();
   await expect(page.locator('[data-role=camera-settings-result]')).toContainText('saved');
-  expect(errors).toEqual([]);
+  // The page asks for the top camera first; while the robot's camera is the bottom one, that
+  // request answers 503 (no frame yet), which the browser logs as a failed resource.
+  expect(errors.filter((e) => !e.includes('status of 503'))).toEqual([]);
 });
 
 test('on a replay the settings are disabled: its frames are fixed', async ({ page }) => {
