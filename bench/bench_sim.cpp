@@ -34,6 +34,34 @@ void BM_RenderFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMillisecond);
 
+// What changed camera settings add to a 640x480 frame (platform/sim/camera_effect.hpp): every
+// setting off its default, so every step of the pass runs (the defaults cost nothing).
+void BM_CameraEffect(benchmark::State& state) {
+  sim::Simulator sim(setup(), 1);
+  sim::SimRobot& r = sim.robot();
+  Frame rendered;
+  r.renderer().render(r.world_T_camera(CameraId::Top), r.intrinsics(CameraId::Top), sim.world().ball().pos,
+                      sim.world().bodies(), 0, rendered);
+  CameraSettings s;
+  s.exposure = 80;
+  s.gain = 40;
+  s.hue = 10;
+  s.saturation = 140;
+  s.contrast = 36;
+  s.brightness = 60;
+  s.white_balance = 4500;
+  sim::CameraEffect effect;
+  effect.set(s);
+  Frame frame = rendered;
+  for (auto _ : state) {
+    frame.yuyv = rendered.yuyv;  // the same input every time (copy: ~0.03 ms of it)
+    effect.apply(frame);
+    benchmark::DoNotOptimize(frame.yuyv.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_CameraEffect)->Unit(benchmark::kMillisecond);
+
 // 120 s of simulated time: physics at 200 Hz (physics_dt), frames at 30 fps, a controller at
 // 100 Hz walking, turning the head and switching cameras. Reports sim seconds per wall second.
 void BM_SimRealtimeFactor(benchmark::State& state) {

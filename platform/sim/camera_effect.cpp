@@ -7,7 +7,6 @@ namespace activa::platform::sim {
 
 namespace {
 double manual_factor(const CameraSettings& s) { return s.exposure / 100.0 * (s.gain / 32.0); }
-std::uint8_t byte(double x) { return static_cast<std::uint8_t>(std::clamp(std::lround(x), 0L, 255L)); }
 }  // namespace
 
 void CameraEffect::set(const CameraSettings& s) {
@@ -23,31 +22,34 @@ bool CameraEffect::neutral() const {
 
 void CameraEffect::apply(Frame& f) {
   if (neutral() && !s_.auto_exposure && !s_.auto_white_balance) return;
-  const double wr = std::sqrt(wb_ / kLightKelvin), wb = std::sqrt(kLightKelvin / wb_);
-  const double kr = k_ * wr, kg = k_, kb = k_ * wb;
+  // Floats and truncation rather than doubles and lround: the pass runs on every frame, and this
+  // keeps it vectorisable (BM_CameraEffect).
+  const float wr = static_cast<float>(std::sqrt(wb_ / kLightKelvin)), wb = static_cast<float>(std::sqrt(kLightKelvin / wb_));
+  const float k = static_cast<float>(k_), kr = k * wr, kg = k, kb = k * wb;
   const double h = s_.hue * M_PI / 180.0, sat = s_.saturation / 128.0;
-  const double ch = std::cos(h) * sat, sh = std::sin(h) * sat;
-  const double contrast = s_.contrast / 32.0, offset = s_.brightness - 55.0;
+  const float ch = static_cast<float>(std::cos(h) * sat), sh = static_cast<float>(std::sin(h) * sat);
+  const float contrast = s_.contrast / 32.0f, offset = static_cast<float>(s_.brightness - 55) + 0.5f;
+  auto byte = [](float x) { return static_cast<std::uint8_t>(std::min(std::max(x, 0.0f), 255.0f)); };  // x holds the +0.5
   double sum = 0;
   const std::size_t n = std::min(f.yuyv.size(), static_cast<std::size_t>(std::max(f.width, 0)) * std::max(f.height, 0) * 2);
   for (std::size_t i = 0; i + 3 < n; i += 4) {
     std::uint8_t* p = f.yuyv.data() + i;
-    const double u = p[1] - 128.0, v = p[3] - 128.0;
-    double uo = 0, vo = 0, y[2];
+    const float u = p[1] - 128.0f, v = p[3] - 128.0f;
+    float uo = 0, vo = 0, y[2];
     for (int j = 0; j < 2; ++j) {
-      const double y0 = p[2 * j];
+      const float y0 = p[2 * j];
       // Linear below a full pixel, so an exposure below 1 only scales: nothing is lost but light.
-      const double r = std::min((y0 + 1.402 * v) * kr, 255.0);
-      const double g = std::min((y0 - 0.344136 * u - 0.714136 * v) * kg, 255.0);
-      const double b = std::min((y0 + 1.772 * u) * kb, 255.0);
-      y[j] = 0.299 * r + 0.587 * g + 0.114 * b;
-      uo += 0.5 * 0.564 * (b - y[j]);
-      vo += 0.5 * 0.713 * (r - y[j]);
-      sum += y[j];
+      const float r = std::min((y0 + 1.402f * v) * kr, 255.0f);
+      const float g = std::min((y0 - 0.344136f * u - 0.714136f * v) * kg, 255.0f);
+      const float b = std::min((y0 + 1.772f * u) * kb, 255.0f);
+      y[j] = 0.299f * r + 0.587f * g + 0.114f * b;
+      uo += 0.282f * (b - y[j]);  // half of 0.564: the pair's mean
+      vo += 0.3565f * (r - y[j]);
     }
-    for (int j = 0; j < 2; ++j) p[2 * j] = byte(128.0 + (y[j] - 128.0) * contrast + offset);
-    p[1] = byte(128.0 + ch * uo - sh * vo);
-    p[3] = byte(128.0 + sh * uo + ch * vo);
+    sum += y[0] + y[1];
+    for (int j = 0; j < 2; ++j) p[2 * j] = byte(128.0f + (y[j] - 128.0f) * contrast + offset);
+    p[1] = byte(128.5f + ch * uo - sh * vo);
+    p[3] = byte(128.5f + sh * uo + ch * vo);
   }
   const std::size_t pixels = n / 2;
   if (s_.auto_exposure && pixels > 0) {
