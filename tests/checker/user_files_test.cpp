@@ -240,3 +240,22 @@ TEST(UserFiles, ABehaviourTestFileIsCheckedAgainstItsBehaviour) {
 
 }  // namespace
 }  // namespace activa::test
+
+namespace activa::test {
+namespace {
+
+// A scenario's camera_settings: is checked with it, where the settings file has its errors.
+TEST(UserFiles, AScenarioChecksTheCameraSettingsItNames) {
+  TempDir dir;
+  const std::string cams = dir.write("cams.yaml", "bottom:\n  white_balance: 9000\n");
+  const std::string sc = dir.write("s.yaml", "seed: 1\nduration: 3\ncamera_settings: cams.yaml\n");
+  const auto r = check_user_files({sc});
+  ASSERT_EQ(r.diagnostics.size(), 1u) << to_text(r.diagnostics);
+  EXPECT_EQ(r.diagnostics[0].str(), cams + ":2:18: error: 'white_balance' is 9000, out of the camera's range [2700, 6500] "
+                                           "(Kelvin the light is taken to be)");
+  dir.write("cams.yaml", "bottom: {white_balance: 6500}\n");
+  EXPECT_FALSE(has_errors(check_user_files({sc}).diagnostics));
+}
+
+}  // namespace
+}  // namespace activa::test
