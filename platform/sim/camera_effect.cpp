@@ -10,10 +10,13 @@ double manual_factor(const CameraSettings& s) { return s.exposure / 100.0 * (s.g
 }  // namespace
 
 void CameraEffect::set(const CameraSettings& s) {
-  // Switching an automatic on starts it from the manual value; switching it off takes the manual.
+  // An automatic that stays on keeps where it has got to (a change of the hue must not restart
+  // the exposure); one switched on starts from the manual value; one switched off takes it.
+  const bool keep_k = s.auto_exposure && s_.auto_exposure && s.gain == s_.gain;
+  const bool keep_wb = s.auto_white_balance && s_.auto_white_balance;
   s_ = s;
-  k_ = manual_factor(s);
-  wb_ = s.white_balance;
+  if (!keep_k) k_ = manual_factor(s);
+  if (!keep_wb) wb_ = s.white_balance;
 }
 
 bool CameraEffect::neutral() const {

@@ -14,7 +14,7 @@
 // makes the mean luminance after step 1 kAutoExposureTarget (halfway on the log scale each
 // frame, within what the exposure range allows at that gain). auto_white_balance pulls the
 // assumed temperature halfway to the light's each frame. Both depend on the frames alone, so
-// a run stays deterministic.
+// a run stays deterministic; a change of other settings leaves an automatic where it has got to.
 //
 // The default settings change nothing (no pass over the image at all).
 #pragma once

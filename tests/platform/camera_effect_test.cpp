@@ -135,3 +135,34 @@ TEST(CameraEffect, AutomaticsPullTowardsTheirTargets) {
 
 }  // namespace
 }  // namespace activa::platform
+
+namespace activa::platform {
+namespace {
+
+TEST(CameraEffect, AnotherChangeKeepsWhereTheAutoExposureHasGot) {
+  sim::CameraEffect e;
+  CameraSettings s;
+  s.exposure = 20;
+  s.auto_exposure = true;
+  e.set(s);
+  Frame f;
+  f.width = 4;
+  f.height = 2;
+  f.yuyv.assign(16, 0);
+  for (std::size_t i = 0; i < 16; i += 2) {  // bright grey; at 0.2x: Y 40, far below the target
+    f.yuyv[i] = 200;
+    f.yuyv[i + 1] = 128;
+  }
+  e.apply(f);
+  const double k = e.exposure_factor();
+  EXPECT_GT(k, 0.2);
+  s.hue = 30;
+  e.set(s);
+  EXPECT_EQ(e.exposure_factor(), k);
+  s.auto_exposure = false;
+  e.set(s);
+  EXPECT_EQ(e.exposure_factor(), 0.2);
+}
+
+}  // namespace
+}  // namespace activa::platform
