@@ -3,7 +3,7 @@
 #     crash inputs fuzzing found) and the seed folders, as a ctest test.
 #   -DACTIVA_FUZZ=ON (clang) also: fuzz_<target>, with -fsanitize=fuzzer,address,undefined;
 #     tools/fuzz.sh builds them (target activa_fuzzers) and runs each with its seed folders.
-set(fuzz_targets behavior_check behavior_run movement calibration scenario gamecontroller manager)
+set(fuzz_targets behavior_check behavior_run movement calibration scenario gamecontroller manager camera_settings)
 set(behavior_seeds behaviors tests/data examples)
 set(fuzz_seeds_behavior_check ${behavior_seeds})
 set(fuzz_seeds_behavior_run ${behavior_seeds})
@@ -11,6 +11,7 @@ set(fuzz_seeds_movement motions)
 set(fuzz_seeds_calibration primitives/vision/calibration fuzz/seeds/calibration)
 set(fuzz_seeds_scenario platform/scenarios tests/data/scenarios examples)
 set(fuzz_seeds_gamecontroller fuzz/seeds/gamecontroller)
+set(fuzz_seeds_camera_settings platform/config tests/data/bad/camera)
 set(fuzz_seeds_manager fuzz/seeds/manager)
 set(fuzz_extra_libs_manager activa_runner activa_manager)
 

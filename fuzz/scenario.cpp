@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!s) return 0;
   // Config files named by the input are not this target's subject (they are files of their own).
   if (s.value->robot_config != default_robot_config_path() || s.value->field_config != default_field_config_path() ||
-      s.value->sim_config != default_sim_params_path())
+      s.value->sim_config != default_sim_params_path() || !s.value->camera_settings.empty())
     return 0;
   auto sim = sim::Simulator::from_scenario(*s.value);
   if (!sim) return 0;
