@@ -68,6 +68,14 @@ const std::vector<BadCase>& cases() {
        "game_typo_key.yaml:5:43: error: unknown key 'sec' in penalise (expected one of: penalty, secs)", 1},
       {"scenario/game_hex_half.yaml", "game_hex_half.yaml:2:11: error: expected a number, found '0x258'" + kDecimal, 1},
       {"scenario/game_infinite_set.yaml", "game_infinite_set.yaml:3:10: error: expected a finite number, found '.inf'", 1},
+      {"camera/typo_key.yaml",
+       "typo_key.yaml:3:3: error: unknown key 'exposre' in top (expected one of: auto_exposure, auto_white_balance, "
+       "brightness, contrast, exposure, gain, hue, saturation, white_balance)",
+       1},
+      {"camera/out_of_range.yaml",
+       "out_of_range.yaml:3:9: error: 'gain' is 300, out of the camera's range [32, 255] (analogue gain in 32nds (32: 1x))",
+       1},
+      {"camera/not_whole.yaml", "not_whole.yaml:1:19: error: 'brightness' must be an integer", 2},
       {"door/billion_laughs.yaml",
        "billion_laughs.yaml:6:6: error: YAML anchors (&name) are not allowed: write the value out", 1},
       {"door/deep_nesting.yaml", "deep_nesting.yaml:5:37: error: lists and mappings nested deeper than 32 levels", 1},
@@ -178,6 +186,7 @@ TEST(UserFiles, KindsAreToldByExtensionAndTopLevelKeys) {
   EXPECT_EQ(kind_of("p.yaml", "physics_dt: 0.005\n"), FileKind::SimConfig);
   EXPECT_EQ(kind_of("player.yaml", "player_number: 2\nteam_number: 5\n"), FileKind::PlayerConfig);
   EXPECT_EQ(kind_of("g.yaml", "game: {half_s: 300}\n"), FileKind::Scenario);
+  EXPECT_EQ(kind_of("cam.yaml", "top: {exposure: 50}\n"), FileKind::CameraSettings);
   EXPECT_EQ(kind_of("x.yaml", "whatever: 1\n"), FileKind::Auto);
 }
 
@@ -227,6 +236,25 @@ TEST(UserFiles, ABehaviourTestFileIsCheckedAgainstItsBehaviour) {
   dir.write("look.test.yaml", "cases:\n  - name: a\n    expect: [{at: 1, state: A}]\n");
   EXPECT_TRUE(check_user_files({dir.path()}).diagnostics.empty());
   EXPECT_TRUE(check_user_files({test}, FileKind::BehaviorTest).diagnostics.empty());
+}
+
+}  // namespace
+}  // namespace activa::test
+
+namespace activa::test {
+namespace {
+
+// A scenario's camera_settings: is checked with it, where the settings file has its errors.
+TEST(UserFiles, AScenarioChecksTheCameraSettingsItNames) {
+  TempDir dir;
+  const std::string cams = dir.write("cams.yaml", "bottom:\n  white_balance: 9000\n");
+  const std::string sc = dir.write("s.yaml", "seed: 1\nduration: 3\ncamera_settings: cams.yaml\n");
+  const auto r = check_user_files({sc});
+  ASSERT_EQ(r.diagnostics.size(), 1u) << to_text(r.diagnostics);
+  EXPECT_EQ(r.diagnostics[0].str(), cams + ":2:18: error: 'white_balance' is 9000, out of the camera's range [2700, 6500] "
+                                           "(Kelvin the light is taken to be)");
+  dir.write("cams.yaml", "bottom: {white_balance: 6500}\n");
+  EXPECT_FALSE(has_errors(check_user_files({sc}).diagnostics));
 }
 
 }  // namespace
