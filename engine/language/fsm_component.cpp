@@ -10,6 +10,44 @@
 #include "engine/core/engine.hpp"
 
 namespace activa {
+namespace {
+
+// A modulation's value as the input takes it: a number, a bool (as 0/1, also into a number
+// input), an enum input's choice by name; false if the input cannot take it. The same for a
+// native result and for one Lua left on its stack.
+bool input_value(const NativeValue& r, const PortSpec& spec, double& v) {
+  if (spec.type == PortType::Bool) {
+    v = r.truthy() ? 1 : 0;
+  } else if (r.is_number()) {
+    v = r.as_double();
+  } else if (r.kind == NativeValue::Kind::Bool && spec.type == PortType::Number) {
+    v = r.b ? 1 : 0;
+  } else if (r.kind == NativeValue::Kind::String && spec.type == PortType::Enum) {
+    v = spec.choice_index(r.str());
+    return v >= 0;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+bool input_value(lua_State* L, const PortSpec& spec, double& v) {
+  if (spec.type == PortType::Bool) {
+    v = lua_toboolean(L, -1) ? 1 : 0;
+  } else if (lua_type(L, -1) == LUA_TNUMBER) {
+    v = lua_tonumber(L, -1);
+  } else if (lua_type(L, -1) == LUA_TBOOLEAN && spec.type == PortType::Number) {
+    v = lua_toboolean(L, -1) ? 1 : 0;
+  } else if (lua_type(L, -1) == LUA_TSTRING && spec.type == PortType::Enum) {
+    v = spec.choice_index(lua_tostring(L, -1));
+    return v >= 0;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 FsmComponent::FsmComponent(std::shared_ptr<FsmProgram> program)
     : Component(program->component, program->rate_hz), program_(std::move(program)) {
@@ -24,7 +62,6 @@ void FsmComponent::adopt_ports(const FsmProgram& program) {
   for (std::size_t i = 0; i < inputs().size(); ++i) params.push_back(input(static_cast<int>(i)));
   declare_ports(program, &params);
 }
-
 
 void FsmComponent::declare_ports(const FsmProgram& program, const std::vector<double>* keep) {
   // Across a reload a param keeps a value someone set (a parent's modulation); one still at its
@@ -249,47 +286,17 @@ void FsmComponent::apply_modulations(const Context& ctx) {
         a.target->set_input(m.input_index, m.value);
         continue;
       }
+      double v = 0;
+      bool ok = false;
       if (NativeValue r; m.expr.ref >= 0 && native(m.expr, ctx, r)) {
-        // As for a value from Lua, below.
-        double v = 0;
-        bool ok = true;
-        if (m.spec.type == PortType::Bool)
-          v = r.truthy() ? 1 : 0;
-        else if (r.is_number())
-          v = r.as_double();
-        else if (r.kind == NativeValue::Kind::Bool && m.spec.type == PortType::Number)
-          v = r.b ? 1 : 0;
-        else if (r.kind == NativeValue::Kind::String && m.spec.type == PortType::Enum)
-          ok = (v = m.spec.choice_index(r.str())) >= 0;
-        else
-          ok = false;
-        if (ok)
-          a.target->set_input(m.input_index, v);
-        else
-          report(m.expr, "gives a value that " + a.component + "." + m.input + " (" + std::string(m.spec.type_name()) +
-                             ") cannot take",
-                 ctx);
-        continue;
-      }
-      if (m.expr.ref < 0 || !p.lua->call(m.expr.ref, error_)) {
+        ok = input_value(r, m.spec, v);
+      } else if (m.expr.ref < 0 || !p.lua->call(m.expr.ref, error_)) {
         if (m.expr.ref >= 0) report(m.expr, error_, ctx);
         continue;  // the input keeps its previous value
-      }
-      double v = 0;
-      bool ok = true;
-      if (m.spec.type == PortType::Bool) {
-        v = lua_toboolean(L, -1) ? 1 : 0;
-      } else if (lua_type(L, -1) == LUA_TNUMBER) {
-        v = lua_tonumber(L, -1);
-      } else if (lua_type(L, -1) == LUA_TBOOLEAN && m.spec.type == PortType::Number) {
-        v = lua_toboolean(L, -1) ? 1 : 0;
-      } else if (lua_type(L, -1) == LUA_TSTRING && m.spec.type == PortType::Enum) {
-        v = m.spec.choice_index(lua_tostring(L, -1));
-        ok = v >= 0;
       } else {
-        ok = false;
+        ok = input_value(L, m.spec, v);
+        lua_pop(L, 1);
       }
-      lua_pop(L, 1);
       if (ok)
         a.target->set_input(m.input_index, v);
       else
