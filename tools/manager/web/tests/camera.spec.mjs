@@ -3,12 +3,12 @@
 // the frames, take them, click the ball, the carpet, the lines, the goal and (shift) the red
 // arms and the wall -- saved, and the saved table scored by tools/eval_nao2009.sh against the
 // shipped nao2009_lab.yaml. Skipped, saying why, where the dataset is absent.
-import { spawn, spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { test, expect } from '@playwright/test';
-import { root, TOKEN } from './robot.mjs';
+import { root, startReplay, TOKEN } from './robot.mjs';
 
 const data = join(root, '../shared/datasets/nao-2009');
 // The frames a person steps through (dev split only), in the replay's order.
@@ -55,22 +55,8 @@ test.skip(!existsSync(join(data, 'INDEX.tsv')), `no dataset at ${data} (it stays
 
 test('a calibration session on the replayed nao-2009 dev frames finds the ball as well as the shipped calibration', async ({ page }) => {
   const dir = mkdtempSync(join(tmpdir(), 'activa-camera-'));
-  writeFileSync(join(dir, 'token'), `${TOKEN}\n`);
-  const bin = process.env.ACTIVA_BIN || join(root, 'build/activa');
-  const proc = spawn(bin, ['perceive', '--calibration', join(root, 'primitives/vision/calibration/sim.yaml'), '--size', '640x240',
-    '--manager', '127.0.0.1:0', '--manager-token-file', join(dir, 'token'), '--fps', '10', '--calibration-dir', join(dir, 'cal'),
-    ...FRAMES.map((f) => join(data, `frames/bh2009_img${f}.yuyv`))], { cwd: root, stdio: ['ignore', 'pipe', 'pipe'] });
+  const { url, stop } = await startReplay(dir, '640x240', FRAMES.map((f) => join(data, `frames/bh2009_img${f}.yuyv`)));
   try {
-    const url = await new Promise((resolve, reject) => {
-      let out = '';
-      const timer = setTimeout(() => reject(new Error(`no manager URL:\n${out}`)), 20_000);
-      proc.stdout.on('data', (d) => {
-        out += d;
-        const m = /manager: (http:\/\/\S+\/)\?token=/.exec(out);
-        if (m) { clearTimeout(timer); resolve(m[1]); }
-      });
-      proc.on('exit', (c) => reject(new Error(`activa perceive exited (${c}):\n${out}`)));
-    });
     await page.goto(`${url}?token=${TOKEN}#camera`);
     await expect(page.locator('[data-role=live]')).toHaveAttribute('data-seq', /\d+/);
     await expect(page.locator('[data-role=seen]')).toContainText('sky-blue goal');
@@ -151,7 +137,7 @@ test('a calibration session on the replayed nao-2009 dev frames finds the ball a
     await expect(page.locator('[data-role=calibration-status]')).toContainText('applied 1/1');
     await expect(page.locator('[data-role=seen]')).toContainText('ball: at');  // the running Perception, with the new table
   } finally {
-    proc.kill('SIGTERM');
+    stop();
     if (!process.env.ACTIVA_KEEP) rmSync(dir, { recursive: true, force: true });
   }
 });

@@ -1,11 +1,10 @@
 // Camera settings on the Camera page (paper Fig. 27): in the simulator, a lower exposure set with
 // its slider darkens the live image the page shows (measured in the page, on the image itself);
 // on a replay the controls are disabled and the page says why.
-import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { test, expect, until, root, TOKEN } from './robot.mjs';
+import { test, expect, until, startReplay, TOKEN } from './robot.mjs';
 
 test.use({ robotRoot: 'Inertial' });
 
@@ -60,26 +59,12 @@ test('in the simulator, a lower exposure darkens the live image', async ({ page,
 
 test('on a replay the settings are disabled: its frames are fixed', async ({ page }) => {
   const dir = mkdtempSync(join(tmpdir(), 'activa-camset-'));
-  writeFileSync(join(dir, 'token'), `${TOKEN}\n`);
   // One grey-green 64x48 YUYV frame, looped.
   const frame = Buffer.alloc(64 * 48 * 2);
   for (let i = 0; i < frame.length; i += 4) frame.set([100, 110, 100, 120], i);
   writeFileSync(join(dir, 'f.yuyv'), frame);
-  const bin = process.env.ACTIVA_BIN || join(root, 'build/activa');
-  const proc = spawn(bin, ['perceive', '--calibration', join(root, 'primitives/vision/calibration/sim.yaml'), '--size', '64x48',
-    '--manager', '127.0.0.1:0', '--manager-token-file', join(dir, 'token'), '--fps', '10', '--calibration-dir', join(dir, 'cal'),
-    join(dir, 'f.yuyv')], { cwd: root, stdio: ['ignore', 'pipe', 'pipe'] });
+  const { url, stop } = await startReplay(dir, '64x48', [join(dir, 'f.yuyv')]);
   try {
-    const url = await new Promise((resolve, reject) => {
-      let out = '';
-      const timer = setTimeout(() => reject(new Error(`no manager URL:\n${out}`)), 20_000);
-      proc.stdout.on('data', (d) => {
-        out += d;
-        const m = /manager: (http:\/\/\S+\/)\?token=/.exec(out);
-        if (m) { clearTimeout(timer); resolve(m[1]); }
-      });
-      proc.on('exit', (c) => reject(new Error(`activa perceive exited (${c}):\n${out}`)));
-    });
     await page.goto(`${url}?token=${TOKEN}#camera`);
     const panel = page.locator('[data-role=camera-settings]').locator('..');
     await expect(panel).toHaveAttribute('data-supported', '0');
@@ -88,7 +73,7 @@ test('on a replay the settings are disabled: its frames are fixed', async ({ pag
     await expect(page.locator('[data-role=camera-setting-auto_white_balance]')).toBeDisabled();
     await expect(page.locator('[data-role=camera-settings-save]')).toBeDisabled();
   } finally {
-    proc.kill('SIGTERM');
+    stop();
     rmSync(dir, { recursive: true, force: true });
   }
 });

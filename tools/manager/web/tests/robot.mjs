@@ -134,3 +134,31 @@ export async function updates(page, n, timeout = 30_000) {
   const from = await page.evaluate(() => window.activaManager.updates);
   await page.waitForFunction((k) => window.activaManager.updates >= k, from + n, { timeout });
 }
+
+// Logged frames with their Manager: `activa perceive` on `frames` (YUYV files of `size`, e.g.
+// '640x240') with the simulator's calibration, its token and calibration folder in `dir`.
+// Resolves once it prints its URL; stop() ends it.
+export async function startReplay(dir, size, frames) {
+  writeFileSync(join(dir, 'token'), `${TOKEN}\n`);
+  const bin = process.env.ACTIVA_BIN || join(root, 'build/activa');
+  const proc = spawn(bin, ['perceive', '--calibration', join(root, 'primitives/vision/calibration/sim.yaml'), '--size', size,
+    '--manager', '127.0.0.1:0', '--manager-token-file', join(dir, 'token'), '--fps', '10', '--calibration-dir', join(dir, 'cal'),
+    ...frames], { cwd: root, stdio: ['ignore', 'pipe', 'pipe'] });
+  const stop = () => proc.kill('SIGTERM');
+  try {
+    const url = await new Promise((resolveUrl, reject) => {
+      let out = '';
+      const timer = setTimeout(() => reject(new Error(`no manager URL:\n${out}`)), 20_000);
+      proc.stdout.on('data', (d) => {
+        out += d;
+        const m = /manager: (http:\/\/\S+\/)\?token=/.exec(out);
+        if (m) { clearTimeout(timer); resolveUrl(m[1]); }
+      });
+      proc.on('exit', (c) => reject(new Error(`activa perceive exited (${c}):\n${out}`)));
+    });
+    return { url, stop };
+  } catch (e) {
+    stop();
+    throw e;
+  }
+}
