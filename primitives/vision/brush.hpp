@@ -26,8 +26,16 @@ struct Pixel {
   std::int32_t x, y;
 };
 
+inline constexpr std::size_t kMaxDragPoints = 256;  // a drag of seconds, thinned by the page
+
 // The pixels the brush takes, each once, in no particular order; empty if the centre is outside
 // the frame. The disc is clipped to the frame; growing never leaves it.
 std::vector<Pixel> brush_pixels(const YuyvView& frame, const Brush& brush);
+
+// A drag: the brush from its centre through each point of `drag` in turn, the disc swept along
+// every segment (so a fast pointer leaves no gaps), then grown as one region from the mean
+// colour of all it swept. With no drag points, exactly brush_pixels(). Points outside the frame
+// end the path there; at most kMaxDragPoints are followed.
+std::vector<Pixel> stroke_pixels(const YuyvView& frame, const Brush& brush, const std::vector<Pixel>& drag);
 
 }  // namespace activa::perception

@@ -106,7 +106,7 @@ Result<CalibrationReport> calibrate_from_annotations(const std::string& annotati
         err(r, "a region must be a mapping {frame, class, box|ellipse|polygon|brush}");
         continue;
       }
-      reader.check_keys(r, {"frame", "class", "box", "ellipse", "polygon", "brush", "grow"}, "a region");
+      reader.check_keys(r, {"frame", "class", "box", "ellipse", "polygon", "brush", "grow", "drag"}, "a region");
       const auto& fn = r["frame"];
       const auto& cn = r["class"];
       if (!fn || !cn) {
@@ -147,6 +147,10 @@ Result<CalibrationReport> calibrate_from_annotations(const std::string& annotati
         err(r["grow"], "'grow' belongs to a 'brush' region");
         continue;
       }
+      if (r["drag"] && !r["brush"]) {
+        err(r["drag"], "'drag' belongs to a 'brush' region");
+        continue;
+      }
       YAML::Node sn;
       if (r["brush"]) {  // a stroke of the Manager's calibration brush: exactly the pixels it took
         auto v = ints(r["brush"], 3, err, "brush [x, y, radius]");
@@ -170,7 +174,26 @@ Result<CalibrationReport> calibrate_from_annotations(const std::string& annotati
           }
           b.grow = *gv;
         }
-        const auto pixels = brush_pixels(view, b);
+        // A drag: the points the brush went through after its centre, [[x, y], ...].
+        std::vector<Pixel> drag;
+        bool drag_ok = true;
+        if (const auto& d = r["drag"]) {
+          if (!d.IsSequence() || d.size() > kMaxDragPoints) {
+            err(d, "drag must be a list of at most " + std::to_string(kMaxDragPoints) + " points [x, y]");
+            continue;
+          }
+          for (const auto& pt : d) {
+            auto xy = ints(pt, 2, err, "drag point [x, y]");
+            if (!xy || (*xy)[0] < 0 || (*xy)[1] < 0 || (*xy)[0] >= img.width || (*xy)[1] >= img.height) {
+              if (xy) err(pt, "drag point is outside the " + std::to_string(img.width) + "x" + std::to_string(img.height) + " frame");
+              drag_ok = false;
+              break;
+            }
+            drag.push_back({(*xy)[0], (*xy)[1]});
+          }
+        }
+        if (!drag_ok) continue;
+        const auto pixels = stroke_pixels(view, b, drag);
         for (const Pixel& p : pixels) samples.add(*cls, view.at(p.x, p.y));
         rep.pixels[index(*cls)] += static_cast<long>(pixels.size());
         ++rep.regions[index(*cls)];

@@ -93,6 +93,24 @@ TEST(CalibrationSession, StrokesGrowNegativesUndoAndRedo) {
   EXPECT_EQ(at(s, synth::orange()), ColourClass::None);
 }
 
+TEST(CalibrationSession, ADragIsOneStrokeUndoneAsOne) {
+  CalibrationSession s("", nullptr);
+  const std::string name = *s.add_frame(frame(1)).value;
+  const auto click = s.stroke(name, ColourClass::Orange, {12, 30, 1, 0});
+  ASSERT_TRUE(s.undo());
+  const auto drag = s.stroke(name, ColourClass::Orange, {12, 30, 1, 0}, {{28, 30}});
+  ASSERT_TRUE(click && drag);
+  EXPECT_EQ(*click.value, 5);
+  EXPECT_EQ(*drag.value, 3 * 17 + 2);  // the swept band of 17 columns, with the discs' ends
+  EXPECT_EQ(s.status().strokes, 1);
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.status().strokes, 0);
+  EXPECT_FALSE(s.stroke(name, ColourClass::Orange, {12, 30, 1, 0}, {{28, 30}, {80, 30}}));  // off the frame
+  EXPECT_FALSE(s.stroke(name, ColourClass::Orange, {12, 30, 1, 0},
+                        std::vector<perception::Pixel>(perception::kMaxDragPoints + 1, {12, 30})));
+  EXPECT_EQ(s.status().strokes, 0);
+}
+
 TEST(CalibrationSession, RefusesBadStrokesAndSettingsAndKeepsWhatItHad) {
   CalibrationSession s("", nullptr);
   const std::string name = *s.add_frame(frame(1)).value;
@@ -124,6 +142,7 @@ TEST(CalibrationSession, SaveIsRegeneratedExactlyByActivaCalibrate) {
   ASSERT_TRUE(s.stroke(a, ColourClass::Orange, {20, 30, 2, 16}));
   ASSERT_TRUE(s.stroke(b, ColourClass::None, {62, 17, 6, 0}));
   ASSERT_TRUE(s.stroke(b, ColourClass::Green, {5, 50, 4, 10}));
+  ASSERT_TRUE(s.stroke(b, ColourClass::Orange, {12, 30, 1, 0}, {{28, 30}, {20, 22}}));  // a drag
   ASSERT_TRUE(s.stroke(a, ColourClass::White, {79, 59, 3, 0}));
   ASSERT_TRUE(s.undo());
   EXPECT_FALSE(s.save("../x"));
@@ -143,7 +162,7 @@ TEST(CalibrationSession, SaveIsRegeneratedExactlyByActivaCalibrate) {
   shown.build(s.calibration());
   EXPECT_TRUE(std::equal(shown.data(), shown.data() + perception::ColourTable::kCells, from_file.data()));
   EXPECT_EQ(rep->calibration.detector.step_y, 1);
-  EXPECT_EQ(rep->regions[perception::index(ColourClass::Orange)], 1);
+  EXPECT_EQ(rep->regions[perception::index(ColourClass::Orange)], 2);
   EXPECT_EQ(rep->regions[perception::index(ColourClass::White)], 0);
 }
 
@@ -153,13 +172,15 @@ TEST(CalibrationSession, AnnotatedBrushOutsideTheFrameIsLocated) {
   std::ofstream(dir.file("f.yuyv"), std::ios::binary).write(reinterpret_cast<const char*>(f.yuyv.data()), f.yuyv.size());
   const auto path = dir.write("a.yaml", "size: [80, 60]\nregions:\n  - {frame: f.yuyv, class: orange, brush: [90, 3, 2]}\n"
                                         "  - {frame: f.yuyv, class: orange, brush: [9, 3, 2], grow: 65}\n"
-                                        "  - {frame: f.yuyv, class: orange, box: [9, 3, 9, 3], grow: 2}\n");
+                                        "  - {frame: f.yuyv, class: orange, box: [9, 3, 9, 3], grow: 2}\n"
+                                        "  - {frame: f.yuyv, class: orange, brush: [9, 3, 2], drag: [[9, 9], [9, 60]]}\n");
   const auto r = perception::calibrate_from_annotations(path, "");
   ASSERT_FALSE(r);
   const std::string t = r.message();
   EXPECT_NE(t.find("a.yaml:3:43: error: brush centre (90, 3) is outside the 80x60 frame"), std::string::npos) << t;
   EXPECT_NE(t.find("a.yaml:4:60: error: grow must be in [0, 64]"), std::string::npos) << t;
   EXPECT_NE(t.find("a.yaml:5:61: error: 'grow' belongs to a 'brush' region"), std::string::npos) << t;
+  EXPECT_NE(t.find("a.yaml:6:69: error: drag point is outside the 80x60 frame"), std::string::npos) << t;
 }
 
 TEST(CalibrationSwap, ApplyHandsTheSessionsTableOverAndABadFileChangesNothing) {
@@ -208,6 +229,12 @@ TEST(ManagerCalibration, ApplySwapsTheTableBetweenTwoFramesOverHttp) {
   EXPECT_EQ(c.post("/api/v1/calibration/strokes", R"({"frame": ")" + name + R"(", "class": "orange", "x": 999, "y": 1})").status, 400);
   EXPECT_EQ(c.post("/api/v1/calibration/strokes", R"({"frame": "nope", "class": "orange", "x": 1, "y": 1})").status, 400);
   EXPECT_EQ(c.post("/api/v1/calibration/strokes", "[1, 2").status, 400);
+  for (const char* drag : {R"("drag": 3)", R"("drag": [[1]])", R"("drag": [[1, -2]])", R"("drag": [[1, 2.5]])",
+                           R"("drag": [["1", 2]])", R"("drag": [[1, 99999999999]])", R"("drag": [[400, 2]])"}) {
+    const manager::Answer a = c.post("/api/v1/calibration/strokes",
+                                     R"({"frame": ")" + name + R"(", "class": "orange", "x": 1, "y": 1, )" + drag + "}");
+    EXPECT_EQ(a.status, 400) << drag << ": " << a.body;
+  }
   EXPECT_EQ(c.post("/api/v1/calibration/undo", "").status, 409);
   EXPECT_EQ(c.post("/api/v1/calibration/save", R"({"name": "../../etc"})").status, 400);
   EXPECT_EQ(manager::ManagerClient({"127.0.0.1", r.session->port(), "wrong"}).post("/api/v1/calibration/apply", "").status, 401);

@@ -32,6 +32,34 @@ TEST(Brush, TakesTheDiscOnceClippedToTheFrame) {
   EXPECT_TRUE(brush_pixels(img.view(), {-1, 3, 3, 0}).empty());
 }
 
+TEST(Brush, ADragSweepsTheDiscAlongItsPathWithoutGaps) {
+  const SyntheticImage img(80, 40, testing::green());
+  // Points far apart, as a fast pointer leaves them: every pixel of the path is still taken.
+  const auto swept = as_set(stroke_pixels(img.view(), {10, 10, 2, 0}, {{60, 10}, {60, 30}}));
+  for (int x = 10; x <= 60; ++x) EXPECT_TRUE(swept.count({x, 10}) && swept.count({x, 12}) && swept.count({x, 8})) << x;
+  for (int y = 10; y <= 30; ++y) EXPECT_TRUE(swept.count({60, y}) && swept.count({62, y})) << y;
+  EXPECT_FALSE(swept.count({35, 14}));  // no wider than the brush
+  EXPECT_FALSE(swept.count({30, 20}));  // and not the corner between the segments
+  EXPECT_EQ(stroke_pixels(img.view(), {10, 10, 2, 0}, {{60, 10}, {60, 30}}).size(), swept.size()) << "each pixel once";
+  // No drag: the click; a point outside the frame ends the path there.
+  EXPECT_EQ(as_set(stroke_pixels(img.view(), {20, 15, 3, 0}, {})), as_set(brush_pixels(img.view(), {20, 15, 3, 0})));
+  EXPECT_EQ(as_set(stroke_pixels(img.view(), {10, 10, 2, 0}, {{60, 10}, {90, 10}, {60, 30}})),
+            as_set(stroke_pixels(img.view(), {10, 10, 2, 0}, {{60, 10}})));
+}
+
+TEST(Brush, ADragGrowsAsOneRegionFromTheColourItSwept) {
+  SyntheticImage img(80, 40, testing::green());
+  img.disc(20, 20, 8, testing::orange());
+  img.disc(60, 20, 8, testing::orange());
+  // Along the ball: grown from its colour, all of it and nothing else, as a click on it.
+  const auto along = as_set(stroke_pixels(img.view(), {14, 20, 1, 20}, {{26, 20}, {20, 25}}));
+  EXPECT_EQ(along, as_set(brush_pixels(img.view(), {20, 20, 1, 20})));
+  // Across ball and carpet: grown from the mean of both, which is neither; the path itself stays.
+  const auto across = as_set(stroke_pixels(img.view(), {20, 20, 1, 20}, {{40, 20}}));
+  for (int x = 20; x <= 40; ++x) EXPECT_TRUE(across.count({x, 20})) << x;
+  for (const auto& [x, y] : across) EXPECT_LT(x, 50);
+}
+
 TEST(Brush, GrowsIntoTheConnectedPixelsOfItsColourOnly) {
   SyntheticImage img(80, 40, testing::green());
   img.disc(20, 20, 8, testing::orange());

@@ -66,7 +66,8 @@ Result<std::string> CalibrationSession::add_frame(platform::Frame frame) {
   return Result<std::string>{name, {}};
 }
 
-Result<long> CalibrationSession::stroke(const std::string& frame, ColourClass cls, const perception::Brush& b) {
+Result<long> CalibrationSession::stroke(const std::string& frame, ColourClass cls, const perception::Brush& b,
+                                        const std::vector<perception::Pixel>& drag) {
   std::lock_guard<std::mutex> lock(mutex_);
   std::size_t i = 0;
   while (i < frames_.size() && frames_[i].info.name != frame) ++i;
@@ -80,11 +81,17 @@ Result<long> CalibrationSession::stroke(const std::string& frame, ColourClass cl
     return Result<long>::failure(session_error("brush radius must be in [0, " + std::to_string(perception::kMaxBrushRadius) + "] pixels"));
   if (b.grow < 0 || b.grow > perception::kMaxBrushGrow)
     return Result<long>::failure(session_error("grow must be in [0, " + std::to_string(perception::kMaxBrushGrow) + "] YUV units"));
+  if (drag.size() > perception::kMaxDragPoints)
+    return Result<long>::failure(session_error("a drag holds at most " + std::to_string(perception::kMaxDragPoints) + " points"));
+  for (const auto& p : drag)
+    if (p.x < 0 || p.y < 0 || p.x >= h.frame.width || p.y >= h.frame.height)
+      return Result<long>::failure(session_error("drag point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                                                 ") is outside the frame"));
   if (strokes_.size() >= kMaxStrokes)
     return Result<long>::failure(session_error("the session holds " + std::to_string(kMaxStrokes) + " strokes already"));
-  Stroke s{i, cls, b, {}, 0};
+  Stroke s{i, cls, b, drag, {}, 0};
   const perception::YuyvView view = perception::view_of(h.frame);
-  const auto pixels = perception::brush_pixels(view, b);
+  const auto pixels = perception::stroke_pixels(view, b, drag);
   for (const auto& p : pixels) s.samples.add(cls, view.at(p.x, p.y));
   s.pixels = static_cast<long>(pixels.size());
   const long n = s.pixels;
@@ -244,6 +251,11 @@ std::string CalibrationSession::annotations_text(const std::string& frames_dir, 
     o << "  - {frame: " << frames_[s.frame].info.name << ".yuyv, class: " << perception::name(s.cls) << ", brush: ["
       << s.brush.x << ", " << s.brush.y << ", " << s.brush.radius << "]";
     if (s.brush.grow > 0) o << ", grow: " << s.brush.grow;
+    if (!s.drag.empty()) {
+      o << ", drag: [";
+      for (std::size_t k = 0; k < s.drag.size(); ++k) o << (k ? ", [" : "[") << s.drag[k].x << ", " << s.drag[k].y << "]";
+      o << "]";
+    }
     o << "}\n";
   }
   return o.str();

@@ -56,9 +56,11 @@ class CalibrationSession {
   // Adds a frame to draw on (a frame already held, by camera and seq, is not added twice).
   // The name, or an error when the session holds kMaxFrames.
   Result<std::string> add_frame(platform::Frame frame);
-  // A stroke on a held frame. Errors: unknown frame, centre outside it, radius or grow out of
-  // range, too many strokes. The redo history goes.
-  Result<long> stroke(const std::string& frame, perception::ColourClass cls, const perception::Brush& brush);
+  // A stroke on a held frame: a click, or a drag through the points of `drag` after the brush's
+  // centre (one stroke, undone as one). Errors: unknown frame, centre or a drag point outside
+  // it, radius or grow out of range, too many drag points or strokes. The redo history goes.
+  Result<long> stroke(const std::string& frame, perception::ColourClass cls, const perception::Brush& brush,
+                      const std::vector<perception::Pixel>& drag = {});
   bool undo();
   bool redo();
   void reset();  // no frames, no strokes, settings kept
@@ -99,6 +101,7 @@ class CalibrationSession {
     std::size_t frame;  // index into frames_
     perception::ColourClass cls;
     perception::Brush brush;
+    std::vector<perception::Pixel> drag;
     perception::ColourSamples samples;
     long pixels = 0;
   };

@@ -101,7 +101,20 @@ void ManagerServer::Impl::calibration_routes() {
     const auto r = y ? whole_member(*body, "radius", 0, perception::kMaxBrushRadius, res, 4.0) : std::nullopt;
     const auto g = r ? whole_member(*body, "grow", 0, perception::kMaxBrushGrow, res, 0.0) : std::nullopt;
     if (!g) return;
-    auto n = s->stroke(frame, *cls, {*x, *y, *r, *g});
+    // A drag: "drag": [[x, y], ...], the points the pointer went through after (x, y).
+    std::vector<perception::Pixel> drag;
+    if (const auto d = body->find("drag"); d != body->end()) {
+      if (!d->is_array() || d->size() > perception::kMaxDragPoints)
+        return fail(res, 400, "\"drag\" must be a list of at most " + std::to_string(perception::kMaxDragPoints) + " points [x, y]");
+      for (const auto& p : *d) {
+        if (!p.is_array() || p.size() != 2 || !p[0].is_number_integer() || !p[1].is_number_integer() ||
+            p[0].get<std::int64_t>() < 0 || p[1].get<std::int64_t>() < 0 || p[0].get<std::int64_t>() > (1 << 16) ||
+            p[1].get<std::int64_t>() > (1 << 16))
+          return fail(res, 400, "each \"drag\" point must be [x, y], whole pixels of the frame");
+        drag.push_back({static_cast<std::int32_t>(p[0].get<std::int64_t>()), static_cast<std::int32_t>(p[1].get<std::int64_t>())});
+      }
+    }
+    auto n = s->stroke(frame, *cls, {*x, *y, *r, *g}, drag);
     if (!n) return refused(res, 400, n.diagnostics);
     json j = status_json(s->status());
     j["pixels"] = *n.value;

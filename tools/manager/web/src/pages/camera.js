@@ -46,7 +46,9 @@ export class CameraPage {
     this.grow = h('input', { type: 'number', min: 0, max: 64, value: 0, size: 3, dataset: { role: 'grow' } });
     this.strip = h('div.frame-strip', { dataset: { role: 'strip' } });
     this.preview = h('img.camera-image.calibration-preview', { dataset: { role: 'preview' }, alt: 'a frame of the session, segmented',
-      onclick: (e) => this.stroke(e) });
+      onpointerdown: (e) => this.strokeStart(e), onpointermove: (e) => this.strokeMove(e),
+      onpointerup: (e) => this.strokeEnd(e), onpointercancel: () => { this.drag = null; } });
+    this.preview.draggable = false;  // a drag paints; it must not pick the image up
     this.status = h('p.summary', { dataset: { role: 'calibration-status' } });
     this.settings = h('textarea.settings', { rows: 8, cols: 60, spellcheck: false, dataset: { role: 'settings' } });
     this.settings.value = SETTINGS;
@@ -65,7 +67,7 @@ export class CameraPage {
         h('button', { dataset: { role: 'redo' }, onclick: () => this.edit('/calibration/redo') }, 'Redo'),
         h('button.primary', { dataset: { role: 'apply' }, onclick: () => this.apply() }, 'Apply'),
         this.saveName, h('button', { dataset: { role: 'save' }, onclick: () => this.save() }, 'Save')),
-      h('p.hint', 'Click a colour on the frame to add it to the class (shift-click: never classify it). The lower half is the segmentation by the table so far.'),
+      h('p.hint', 'Click or drag over a colour on the frame to add it to the class (with shift: never classify it). The lower half is the segmentation by the table so far.'),
       this.strip, this.preview, this.status,
       h('details', h('summary', 'table options'), this.settings,
         h('div', h('button', { dataset: { role: 'use-settings' }, onclick: () => this.useSettings() }, 'Use these options'))),
@@ -159,6 +161,7 @@ export class CameraPage {
       CLASSES.filter((k) => c[k].pixels).map((k) => `${k} ${c[k].pixels} px / ${c[k].cells} cells`).join(', ') +
       ` · contested cells ${s.contested} · applied ${s.applied}/${s.offered}`);
     this.status.dataset.strokes = String(s.strokes);
+    this.status.dataset.pixels = String(CLASSES.reduce((n, k) => n + (c[k].pixels || 0), 0));
   }
 
   async loadPreview(t0) {
@@ -182,19 +185,48 @@ export class CameraPage {
     this.preview.dataset.strokes = String(this.session?.strokes ?? 0);
   }
 
-  // A click on the preview: its pixel in the frame (either half: the image or its classes).
-  async stroke(e) {
-    const t0 = performance.now();
-    const f = this.session?.frames.find((x) => x.name === this.frame);
-    if (!f || !this.preview.naturalWidth) return;
+  // A pointer position on the preview as a pixel of the frame (either half: the image or its
+  // classes; a drag stays in the half it started in), clamped to the frame.
+  framePixel(e, f, half = null) {
     const r = this.preview.getBoundingClientRect();
     const px = (e.clientX - r.left) * this.preview.naturalWidth / r.width;
     const py = (e.clientY - r.top) * this.preview.naturalHeight / r.height;
-    const half = this.preview.naturalHeight / 2;
-    const x = Math.min(f.width - 1, Math.floor(px * f.width / this.preview.naturalWidth));
-    const y = Math.min(f.height - 1, Math.floor((py % half) * f.height / half));
-    const body = { frame: f.name, class: e.shiftKey ? 'none' : this.cls.value, x, y,
-      radius: Number(this.radius.value), grow: Number(this.grow.value) };
+    const rows = this.preview.naturalHeight / 2;
+    const inHalf = half ?? (py >= rows ? 1 : 0);
+    const x = Math.max(0, Math.min(f.width - 1, Math.floor(px * f.width / this.preview.naturalWidth)));
+    const y = Math.max(0, Math.min(f.height - 1, Math.floor((py - inHalf * rows) * f.height / rows)));
+    return { x, y, half: inHalf };
+  }
+
+  // A click or a drag on the preview is one stroke: the brush at the first point and swept
+  // through the later ones (thinned to half a brush radius apart; the robot sweeps between).
+  strokeStart(e) {
+    const f = this.session?.frames.find((x) => x.name === this.frame);
+    if (!f || !this.preview.naturalWidth || e.button !== 0) return;
+    e.preventDefault();
+    this.preview.setPointerCapture?.(e.pointerId);
+    const p = this.framePixel(e, f);
+    this.drag = { f, half: p.half, points: [[p.x, p.y]], none: e.shiftKey, t0: performance.now() };
+  }
+
+  strokeMove(e) {
+    const d = this.drag;
+    if (!d) return;
+    const p = this.framePixel(e, d.f, d.half);
+    const [lx, ly] = d.points[d.points.length - 1];
+    const step = Math.max(1, Math.floor(Number(this.radius.value) / 2));
+    if (Math.max(Math.abs(p.x - lx), Math.abs(p.y - ly)) >= step && d.points.length < 256) d.points.push([p.x, p.y]);
+  }
+
+  async strokeEnd(e) {
+    const d = this.drag;
+    this.drag = null;
+    if (!d) return;
+    this.strokeMove(e);
+    const [[x, y], ...drag] = d.points;
+    const body = { frame: d.f.name, class: d.none ? 'none' : this.cls.value, x, y,
+      radius: Number(this.radius.value), grow: Number(this.grow.value), ...(drag.length ? { drag } : {}) };
+    const t0 = d.t0;
     const s = await this.app.command(() => this.app.api.post('/calibration/strokes', body));
     if (!s) return;
     this.draw(s);
