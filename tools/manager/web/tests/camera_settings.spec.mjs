@@ -77,3 +77,47 @@ test('on a replay the settings are disabled: its frames are fixed', async ({ pag
     rmSync(dir, { recursive: true, force: true });
   }
 });
+
+// Paper 6.2: the light changed, so calibrate again. In the simulator, the ball in front of the
+// robot is lost when the exposure drops; one click on it in the page (grown over the ball) and
+// Apply give Perception a table that finds it again.
+test('under a lower exposure the old table loses the ball; a click on it and Apply find it again', async ({ page, robot }) => {
+  await robot.api('POST', '/sim/robot', { x: 0, y: 0, theta: 0 });
+  await robot.api('POST', '/sim/ball', { x: 0.45, y: 0.05 });
+  await robot.api('POST', '/components/Perception/activate');
+  const perception = async () => (await robot.snapshot()).components.find((c) => c.name === 'Perception');
+  const value = (p, name) => p.outputs.find((o) => o.name === name).value;
+  const out = (p, name) => Number(value(p, name));
+  const seen = await until(perception, (p) => out(p, 'ball_visible') === 1, { what: 'the ball seen at the start' });
+  const camera = value(seen, 'active_camera');
+  const cam = typeof camera === 'string' ? camera : ['bottom', 'top'][camera];
+  const [bx, by] = [out(seen, 'ball_x'), out(seen, 'ball_y')];
+
+  await page.goto(robot.pageUrl('camera'));
+  await page.locator('[data-role=camera]').selectOption(cam);
+  await page.locator('[data-role=camera-setting-exposure]').fill('35');
+  await until(perception, (p) => out(p, 'ball_visible') === 0, { what: 'the ball lost at exposure 35' });
+
+  // The frame as it is now: one click on the ball's centre, grown over the ball, and the carpet
+  // below and beside it brushed in (Perception wants a ball on carpet).
+  await page.locator('[data-role=take]').click();
+  const preview = page.locator('[data-role=preview]');
+  await expect(preview).toHaveAttribute('data-frame', /.+/);
+  const box = await preview.boundingBox();
+  const [w, h] = await preview.evaluate((img) => [img.naturalWidth, img.naturalHeight]);
+  const status = page.locator('[data-role=calibration-status]');
+  let strokes = 0;
+  const stroke = async (cls, radius, grow, fx, fy) => {  // fx, fy: 0..1 of the frame (its upper half)
+    await page.locator('[data-role=class]').selectOption(cls);
+    await page.locator('[data-role=radius]').fill(String(radius));
+    await page.locator('[data-role=grow]').fill(String(grow));
+    await preview.click({ position: { x: fx * box.width, y: fy * box.height / 2 } });
+    await expect(status).toHaveAttribute('data-strokes', String(++strokes));
+  };
+  await stroke('orange', 2, 16, (bx + 1) / 2, (by + 1) / 2);
+  expect(Number(await status.getAttribute('data-pixels'))).toBeGreaterThan(20);
+  for (const [fx, fy] of [[0.1, 0.92], [0.9, 0.92], [0.1, 0.12], [0.9, 0.12], [0.5, 0.08]]) await stroke('green', 20, 0, fx, fy);
+  await page.locator('[data-role=apply]').click();
+  await expect(page.locator('[data-role=calibration-result]')).toContainText('offered to Perception');
+  await until(perception, (p) => out(p, 'ball_visible') === 1, { what: 'the ball found again with the new table' });
+});
