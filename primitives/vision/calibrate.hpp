@@ -17,9 +17,11 @@
 //     - {frame: bh2009_img000.yuyv, class: green, box: [x0, y0, x1, y1]}
 //     - {frame: bh2009_img008.yuyv, class: blue, polygon: [[x, y], [x, y], [x, y]]}
 //     - {frame: top-000042.yuyv, class: orange, brush: [x, y, radius], grow: 12}
+//     - {frame: top-000042.yuyv, class: green, brush: [x, y, radius], drag: [[x, y], [x, y]]}
 // Coordinates are pixels of the frame's own grid (0..639 across a 640x240 frame), inclusive.
-// `brush` is a stroke of the Manager's calibration brush (brush.hpp: the disc, grown by `grow`
-// YUV units if given), the pixels it took in the session that saved the file.
+// `brush` is a stroke of the Manager's calibration brush (brush.hpp: the disc, swept through the
+// `drag` points if given, grown by `grow` YUV units if given), the pixels it took in the session
+// that saved the file.
 // Class `none` marks colours that must stay unclassified (red robot arms that look orange).
 #pragma once
 
