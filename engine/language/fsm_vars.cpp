@@ -3,10 +3,60 @@
 // the host's event log; a reload carries them over by name and type.
 #include <lua.hpp>
 
+#include <string>
+
 #include "engine/language/behavior_events.hpp"
 #include "engine/language/fsm_component.hpp"
 
 namespace activa {
+namespace {
+
+// An action's value as the var takes it: a number for a number var, a bool for a bool var, one
+// of its choices by name for an enum var; otherwise false, with what was given, for the report.
+// The same for a native result and for one Lua left on its stack.
+bool var_value(const NativeValue& r, const PortSpec& spec, double& v, std::string& gave) {
+  const bool is_string = r.kind == NativeValue::Kind::String;
+  bool ok = false;
+  switch (spec.type) {
+    case PortType::Number:
+      ok = r.is_number();
+      v = ok ? spec.coerce(r.as_double()) : 0;
+      break;
+    case PortType::Bool:
+      ok = r.kind == NativeValue::Kind::Bool;
+      v = ok && r.b ? 1 : 0;
+      break;
+    case PortType::Enum:
+      v = is_string ? spec.choice_index(r.str()) : -1;
+      ok = v >= 0;
+      break;
+  }
+  if (!ok) gave = spec.type == PortType::Enum && is_string ? "a string that is not one of its values" : r.type_name();
+  return ok;
+}
+
+bool var_value(lua_State* L, const PortSpec& spec, double& v, std::string& gave) {
+  const int type = lua_type(L, -1);
+  bool ok = false;
+  switch (spec.type) {
+    case PortType::Number:
+      ok = type == LUA_TNUMBER;
+      v = ok ? spec.coerce(lua_tonumber(L, -1)) : 0;
+      break;
+    case PortType::Bool:
+      ok = type == LUA_TBOOLEAN;
+      v = ok && lua_toboolean(L, -1) ? 1 : 0;
+      break;
+    case PortType::Enum:
+      v = type == LUA_TSTRING ? spec.choice_index(lua_tostring(L, -1)) : -1;
+      ok = v >= 0;
+      break;
+  }
+  if (!ok) gave = spec.type == PortType::Enum && type == LUA_TSTRING ? "a string that is not one of its values" : lua_typename(L, type);
+  return ok;
+}
+
+}  // namespace
 
 void FsmComponent::set_var(std::size_t i, double v, const Context* ctx) {
   const FsmProgram& p = *program_;
@@ -34,54 +84,23 @@ void FsmComponent::run_actions(const std::vector<FsmProgram::Action>& actions, c
       continue;
     }
     if (a.expr.ref < 0) continue;
-    if (NativeValue r; native(a.expr, ctx, r)) {  // as for a value from Lua, below
-      const PortSpec& spec = p.vars[i];
-      const bool is_string = r.kind == NativeValue::Kind::String;
-      const double v = spec.type == PortType::Number ? (r.is_number() ? spec.coerce(r.as_double()) : 0)
-                       : spec.type == PortType::Bool ? (r.kind == NativeValue::Kind::Bool && r.b ? 1 : 0)
-                                                     : (is_string ? spec.choice_index(r.str()) : -1);
-      const bool ok = spec.type == PortType::Number ? r.is_number()
-                      : spec.type == PortType::Bool ? r.kind == NativeValue::Kind::Bool
-                                                    : v >= 0;
-      if (ok)
-        set_var(i, v, &ctx);
-      else
-        report(a.expr,
-               "gives " + std::string(spec.type == PortType::Enum && is_string ? "a string that is not one of its values" : r.type_name()) +
-                   ", which var '" + spec.name + "' (" + std::string(spec.type_name()) + ") cannot take",
-               ctx, "the var keeps its value");
-      continue;
-    }
-    if (!p.lua->call(a.expr.ref, error_)) {
-      report(a.expr, error_, ctx, "the var keeps its value");
-      continue;
-    }
     const PortSpec& spec = p.vars[i];
-    const int type = lua_type(L, -1);
     double v = 0;
     bool ok = false;
-    switch (spec.type) {
-      case PortType::Number:
-        ok = type == LUA_TNUMBER;
-        v = ok ? spec.coerce(lua_tonumber(L, -1)) : 0;
-        break;
-      case PortType::Bool:
-        ok = type == LUA_TBOOLEAN;
-        v = ok && lua_toboolean(L, -1) ? 1 : 0;
-        break;
-      case PortType::Enum:
-        v = type == LUA_TSTRING ? spec.choice_index(lua_tostring(L, -1)) : -1;
-        ok = v >= 0;
-        break;
+    std::string gave;
+    if (NativeValue r; native(a.expr, ctx, r)) {
+      ok = var_value(r, spec, v, gave);
+    } else if (!p.lua->call(a.expr.ref, error_)) {
+      report(a.expr, error_, ctx, "the var keeps its value");
+      continue;
+    } else {
+      ok = var_value(L, spec, v, gave);
+      lua_pop(L, 1);
     }
-    const char* got = lua_typename(L, type);
-    lua_pop(L, 1);
     if (ok)
       set_var(i, v, &ctx);
     else
-      report(a.expr,
-             "gives " + std::string(spec.type == PortType::Enum && type == LUA_TSTRING ? "a string that is not one of its values" : got) +
-                 ", which var '" + spec.name + "' (" + std::string(spec.type_name()) + ") cannot take",
+      report(a.expr, "gives " + gave + ", which var '" + spec.name + "' (" + std::string(spec.type_name()) + ") cannot take",
              ctx, "the var keeps its value");
   }
 }
