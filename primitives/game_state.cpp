@@ -1,20 +1,17 @@
 // GameState: what the GameController says about our game, as outputs a behaviour reads like any
-// other (GameState.state == 'ready', GameState.penalised), and the robot's answer to it: fallen
-// (Inertial), the pose from the goals and the ball (Perception). It reads those two without
-// holding them (whoever activates them decides what they look at), so the answer is the last
-// thing they saw.
+// other (GameState.state == 'ready', GameState.penalised), and the robot's answer to it: fallen,
+// the pose from the goals and the ball (robot_status.hpp).
 //
 // The link to the GameController is a service the host provides (platform/gamecontroller); it
 // only ever tries its lock, so this step never waits on the network. Without a link, or when no
 // control message came for 2 s, the robot plays on its own, as SPL robots do: state playing,
 // not penalised.
-#include <cmath>
 
 #include "engine/core/component.hpp"
 #include "engine/core/engine.hpp"
 #include "engine/core/registry.hpp"
-#include "platform/angles.hpp"
 #include "platform/gamecontroller/robot_link.hpp"
+#include "primitives/robot_status.hpp"
 
 namespace activa::primitives {
 
@@ -48,10 +45,7 @@ struct GameState : Component {
 
   void on_start(const Context& ctx) override {
     link_ = ctx.find<gc::RobotLink>();
-    inertial_ = Reader(ctx.engine().find("Inertial"), {"fallen"});
-    perception_ = Reader(ctx.engine().find("Perception"),
-                         {"ball_visible", "ball_ground_valid", "ball_ground_x", "ball_ground_y", "pose_valid", "pose_x",
-                          "pose_y", "pose_theta_deg"});
+    status_.attach(ctx.engine());
     publish(nullptr);
   }
 
@@ -63,18 +57,6 @@ struct GameState : Component {
   }
 
  private:
-  // Outputs of a component this one reads but does not hold; missing ones read as 0.
-  struct Reader {
-    Reader() = default;
-    Reader(const Component* c, std::initializer_list<const char*> names) : c_(c) {
-      for (const char* n : names) index_.push_back(c ? c->output_index(n) : -1);
-    }
-    double operator[](std::size_t i) const { return c_ && index_[i] >= 0 ? c_->output(index_[i]) : 0.0; }
-    bool active() const { return c_ && c_->active(); }  // an inactive one shows what it saw last
-    const Component* c_ = nullptr;
-    std::vector<int> index_;
-  };
-
   void publish(const gc::ControlMessage* m) {
     if (!m) {  // on our own: play
       state.set(gc::State::Playing);
@@ -110,28 +92,18 @@ struct GameState : Component {
 
   // The return message's content: mm and rad, ball age -1 until the ball was seen.
   gc::RobotReport status(double now) {
-    const bool looking = perception_.active();
-    if (looking && perception_[0] != 0) {
-      ball_seen_at_ = now;
-      if (perception_[1] != 0) ball_ = {static_cast<float>(perception_[2] * 1000), static_cast<float>(perception_[3] * 1000)};
-    }
-    if (looking && perception_[4] != 0)
-      pose_ = {static_cast<float>(perception_[5] * 1000), static_cast<float>(perception_[6] * 1000),
-               static_cast<float>(platform::radians(perception_[7]))};
+    status_.update(now);
     gc::RobotReport r;
-    r.fallen = inertial_.active() && inertial_[0] != 0;
-    r.pose = pose_;
-    r.ball_age = ball_seen_at_ < 0 ? -1.0f : static_cast<float>(now - ball_seen_at_);
-    r.ball = ball_;
+    r.fallen = status_.fallen();
+    r.pose = status_.pose_mm();
+    r.ball_age = static_cast<float>(status_.ball_age(now));
+    r.ball = status_.ball_mm();
     return r;
   }
 
   gc::RobotLink* link_ = nullptr;
   gc::LinkView view_;
-  Reader inertial_, perception_;
-  double ball_seen_at_ = -1;
-  std::array<float, 2> ball_{};
-  std::array<float, 3> pose_{};
+  RobotStatus status_;
 };
 
 ACTIVA_REGISTER_COMPONENT(GameState);

@@ -10,31 +10,13 @@
 #include "engine/core/registry.hpp"
 #include "platform/gamecontroller/game_controller.hpp"
 #include "platform/gamecontroller/robot_link.hpp"
+#include "tests/support/status_fakes.hpp"
 
 namespace activa::test {
 namespace {
 
 namespace gc = gamecontroller;
 constexpr std::uint32_t kLoopback = 0x7f000001;
-
-struct FakeInertial : Component {
-  FakeInertial() : Component("Inertial", 100) {}
-  BoolOut fallen = bool_out("fallen");
-  void step(const Context&) override {}
-};
-
-struct FakePerception : Component {
-  FakePerception() : Component("Perception", 100) {}
-  BoolOut ball_visible = bool_out("ball_visible");
-  BoolOut ball_ground_valid = bool_out("ball_ground_valid");
-  NumberOut ball_ground_x = number_out("ball_ground_x");
-  NumberOut ball_ground_y = number_out("ball_ground_y");
-  BoolOut pose_valid = bool_out("pose_valid");
-  NumberOut pose_x = number_out("pose_x");
-  NumberOut pose_y = number_out("pose_y");
-  NumberOut pose_theta = number_out("pose_theta_deg");
-  void step(const Context&) override {}
-};
 
 struct Rig {
   SimClock clock;
