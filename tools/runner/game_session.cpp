@@ -29,10 +29,22 @@ Result<std::unique_ptr<GameSession>> GameSession::open(GameMode mode, const gc::
     out.diagnostics.push_back(error_at({"GameController link on " + link.listen.str(), 0, 0}, err));
     return out;
   }
-  if (s->game_)
+  if (s->game_) {
     s->game_->send_to(s->link_->local());
-  else
+  } else {
     s->link_->start();
+    // On a real network the team's messages too (the Team component polls them), on the port
+    // every robot of the team shares.
+    gc::TeamLinkConfig team;
+    team.team_number = player.team_number;
+    team.player_number = player.player_number;
+    s->team_ = std::make_unique<gc::TeamLink>(team);
+    if (const std::string err = s->team_->open(); !err.empty()) {
+      out.diagnostics.push_back(
+          error_at({"team link on port " + std::to_string(gc::team_port(team.team_number)), 0, 0}, err));
+      return out;
+    }
+  }
   out.value = std::move(s);
   return out;
 }
@@ -44,6 +56,7 @@ GameSession::~GameSession() {
 // The simulated GameController too, for whoever presses its buttons (the Manager).
 void GameSession::attach(Engine& engine) {
   engine.provide<gc::RobotLink>(link_.get());
+  if (team_) engine.provide<gc::TeamLink>(team_.get());
   engine.provide<platform::sim::SimGame>(game_.get());
 }
 
@@ -86,6 +99,15 @@ std::string GameSession::summary() const {
                 static_cast<unsigned long long>(v.counts.accepted), static_cast<unsigned long long>(v.counts.ignored()),
                 static_cast<unsigned long long>(v.answers));
   s += buf;
+  if (team_) {
+    const gc::TeamView& t = team_->view();
+    std::snprintf(buf, sizeof buf,
+                  "  team messages: %llu sent, %llu withheld (budget), %llu read from teammates, %llu dropped\n",
+                  static_cast<unsigned long long>(t.sent), static_cast<unsigned long long>(t.withheld),
+                  static_cast<unsigned long long>(t.counts.accepted - t.echoes),
+                  static_cast<unsigned long long>(t.counts.ignored()));
+    s += buf;
+  }
   return s;
 }
 

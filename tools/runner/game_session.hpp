@@ -4,7 +4,9 @@
 //           loopback UDP on ports the system picks, stepped before every engine cycle on
 //           simulated time, with the robot's network side polled right after it (deterministic);
 //   listen  a real GameController on the network: the link binds the player config's address
-//           and port (0.0.0.0:3838) and runs on a thread of its own, on the wall clock.
+//           and port (0.0.0.0:3838) and runs on a thread of its own, on the wall clock; and the
+//           team's messages (UDP broadcast on 10000 + team number), which the Team component
+//           polls from the control loop.
 #pragma once
 
 #include <memory>
@@ -12,6 +14,7 @@
 
 #include "engine/files/result.hpp"
 #include "platform/gamecontroller/robot_link.hpp"
+#include "platform/gamecontroller/team_link.hpp"
 #include "platform/sim/game_script.hpp"
 #include "platform/sim/sim_game.hpp"
 
@@ -53,6 +56,7 @@ class GameSession {
   GameMode mode_ = GameMode::Sim;
   std::unique_ptr<platform::sim::SimGame> game_;
   std::unique_ptr<gamecontroller::RobotLink> link_;
+  std::unique_ptr<gamecontroller::TeamLink> team_;  // listening only
 };
 
 }  // namespace activa::tools
