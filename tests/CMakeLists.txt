@@ -20,7 +20,9 @@ foreach(area IN LISTS areas)
     target_compile_definitions(${target} PRIVATE ACTIVA_BINARY="$<TARGET_FILE:activa>")  # `activa push` end to end
     add_dependencies(${target} activa)
   endif()
-  gtest_discover_tests(${target} WORKING_DIRECTORY ${ACTIVA_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # Labelled by area, so a build that makes only some binaries (tools/test.sh's ThreadSanitizer
+  # one) runs theirs with ctest -L, in parallel.
+  gtest_discover_tests(${target} WORKING_DIRECTORY ${ACTIVA_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
 endforeach()
 
 # The schema as an editor sees it: ajv in strict mode over the schema and the test files

@@ -9,8 +9,16 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
 jobs=$(nproc)
+# ctest starts the longest tests first when it knows their costs from an earlier run, so that no
+# minute-long game is left alone on one core at the end. A fresh clone starts from the costs
+# recorded in tools/ctest-costs/ (names no longer there are ignored; later runs keep their own).
+seed_costs() {
+  mkdir -p "$1/Testing/Temporary"
+  [ -s "$1/Testing/Temporary/CTestCostData.txt" ] || cp "tools/ctest-costs/$2.txt" "$1/Testing/Temporary/CTestCostData.txt"
+}
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"
+seed_costs build release
 ctest --test-dir build --output-on-failure -j"$jobs"
 # The Manager's pages in Debian's chromium against build/activa (skipped, saying why, only where
 # no browser could be installed); screenshots in build/web-test-results/.
@@ -20,6 +28,7 @@ bash tools/web-test.sh
 source tools/sanitizer_flags.sh
 cmake -S . -B build-asan "${asan_fuzz_flags[@]}"
 cmake --build build-asan -j"$jobs"
+seed_costs build-asan asan
 # All but the acceptance run (twenty whole seeded games, 30 s in Release and about ten times that
 # under ASan): it measures how well the player plays, and every path it takes is run by the
 # shorter closed-loop tests here too.
@@ -28,10 +37,12 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 
 cmake -S . -B build-tsan "${sanitizer_flags[@]}" -DACTIVA_TSAN=ON
 cmake --build build-tsan -j"$jobs" --target activa_manager_tests activa_behavior_tests activa_runner_tests
+seed_costs build-tsan tsan
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tools/tsan.supp
-build-tsan/tests/activa_manager_tests
-build-tsan/tests/activa_behavior_tests --gtest_filter='*Reload*'
-build-tsan/tests/activa_runner_tests --gtest_filter='Host.*'  # the file watcher's thread
+# Through ctest, by the binaries' area labels, so both cores run them.
+ctest --test-dir build-tsan --output-on-failure -j"$jobs" -L '^manager$' --no-tests=error
+ctest --test-dir build-tsan --output-on-failure -j"$jobs" -L '^behavior$' -R Reload --no-tests=error
+ctest --test-dir build-tsan --output-on-failure -j"$jobs" -L '^runner$' -R '^Host\.' --no-tests=error  # the file watcher's thread
 # Every kind of file, datagram and request from a user or the network, fuzzed for a short
 # bounded time (libFuzzer, in build-asan/), from a fixed seed so that CI repeats itself: a
 # regression shows here. tools/fuzz.sh with a longer time is the real search.
