@@ -14,14 +14,6 @@ Nanos rate_period(double hz) {
   return seconds_to_nanos(1.0 / hz);
 }
 
-namespace {
-int index_of(const std::vector<PortSpec>& ports, std::string_view name) {
-  for (std::size_t i = 0; i < ports.size(); ++i)
-    if (ports[i].name == name) return static_cast<int>(i);
-  return -1;
-}
-}  // namespace
-
 double StepStats::effective_hz() const {
   if (runs_this_activation < 2 || last_run <= first_run) return 0.0;
   return static_cast<double>(runs_this_activation - 1) / nanos_to_seconds(last_run - first_run);
@@ -42,8 +34,8 @@ Component::Component(std::string name, double rate_hz)
 
 Component::~Component() = default;
 
-int Component::input_index(std::string_view name) const { return index_of(input_specs_, name); }
-int Component::output_index(std::string_view name) const { return index_of(output_specs_, name); }
+int Component::input_index(std::string_view name) const { return port_index(input_specs_, name); }
+int Component::output_index(std::string_view name) const { return port_index(output_specs_, name); }
 
 void Component::set_input(int i, double v) {
   const auto k = static_cast<std::size_t>(i);

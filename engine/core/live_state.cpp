@@ -6,16 +6,8 @@
 
 namespace activa {
 
-namespace {
-int index_of(const std::vector<PortSpec>& ports, std::string_view n) {
-  for (std::size_t i = 0; i < ports.size(); ++i)
-    if (ports[i].name == n) return static_cast<int>(i);
-  return -1;
-}
-}  // namespace
-
-int ComponentShape::input(std::string_view n) const { return index_of(inputs, n); }
-int ComponentShape::output(std::string_view n) const { return index_of(outputs, n); }
+int ComponentShape::input(std::string_view n) const { return port_index(inputs, n); }
+int ComponentShape::output(std::string_view n) const { return port_index(outputs, n); }
 
 int EngineShape::find(std::string_view name) const {
   for (std::size_t i = 0; i < components.size(); ++i)

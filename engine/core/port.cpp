@@ -58,4 +58,10 @@ const char* to_string(PortType t) {
   return "?";
 }
 
+int port_index(const std::vector<PortSpec>& ports, std::string_view name) {
+  for (std::size_t i = 0; i < ports.size(); ++i)
+    if (ports[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
 }  // namespace activa

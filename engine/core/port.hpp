@@ -33,4 +33,7 @@ struct PortSpec {
 
 const char* to_string(PortType t);
 
+// Index of the port named `name` in `ports`, or -1.
+int port_index(const std::vector<PortSpec>& ports, std::string_view name);
+
 }  // namespace activa
