@@ -32,10 +32,11 @@ Result<FieldConfig> parse_field_config(const std::string& text, const std::strin
   c.centre_circle_radius = r.number(root, "centre_circle_radius");
   if (root["penalty_area"]) {
     const YAML::Node p = r.map(root, "penalty_area");
-    r.check_keys(p, {"enabled", "depth", "width"}, "penalty_area");
+    r.check_keys(p, {"enabled", "depth", "width", "mark_distance"}, "penalty_area");
     c.penalty_area = r.boolean(p, "enabled", true);
     c.penalty_depth = r.number(p, "depth");
     c.penalty_width = r.number(p, "width");
+    c.penalty_mark_distance = r.number(p, "mark_distance", c.penalty_mark_distance);
   } else {
     c.penalty_area = false;
   }

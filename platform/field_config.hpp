@@ -21,6 +21,7 @@ struct FieldConfig {
   bool penalty_area = true;
   double penalty_depth = 0.6;
   double penalty_width = 2.2;
+  double penalty_mark_distance = 1.8;  // from the goal line to the penalty mark, where penalty shots are taken
   double goal_width = 1.4;
   double goal_height = 0.8;
   double goal_depth = 0.4;

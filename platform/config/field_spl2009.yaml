@@ -10,6 +10,7 @@ penalty_area:
   enabled: true
   depth: 0.6
   width: 2.2
+  mark_distance: 1.8         # the penalty mark, from the goal line (penalty shots; the keeper's tests)
 goal:
   width: 1.4                 # clear opening between the posts' inner edges
   height: 0.8

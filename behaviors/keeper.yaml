@@ -1,0 +1,196 @@
+# yaml-language-server: $schema=../schemas/behavior.schema.json
+# Keeper: the goalkeeper, written only over the existing primitives (and Field, which says where
+# the goals are). It stands on a line just in front of the goal it defends, facing the field,
+# between the ball and the goal's centre; blocks a shot with a leg spread to the side the ball
+# will pass (a fixed movement); clears a ball that comes close and slow by kicking it away;
+# gets up when fallen; and walks back to its place after a clearance, a get-up or a push.
+#
+# Where it is: WalkToPose's estimate, i.e. the pose Perception computes from the goal it faces
+# (the far one: a keeper facing the field cannot see its own), carried between fixes by the walk
+# it commands. Where the ball is: Perception's ground position (robot frame), turned into the
+# field frame with that estimate. The shot's velocity: differences of the ground position over
+# `velocity_s` (robot frame; the keeper barely moves while guarding).
+#
+# Which goal is its own comes from `own_goal` (a colour) and the field config (Field), so a keeper
+# of either team works at either end.
+component: Keeper
+rate_hz: 30
+params:
+  own_goal: {type: enum, values: [yellow, blue], default: yellow, doc: "the goal behind the keeper, which it defends"}
+  line_offset_m: {type: number, default: 0.35, min: 0, max: 0.6, doc: "where it stands: this far in front of the goal line (the penalty area is 0.6 deep); further out narrows the angle, nearer gives more time"}
+  body_cover_m: {type: number, default: 0.1, min: 0, max: 0.3, doc: "a ball passing this close to the body's centre is stopped by the body: no block"}
+  block_within_s: {type: number, default: 0.7, min: 0.1, max: 3, doc: "block when the ball will reach the keeper's line within this"}
+  shot_speed: {type: number, default: 0.3, min: 0.05, max: 5, doc: "m/s towards the keeper: a shot"}
+  clear_distance_m: {type: number, default: 0.8, min: 0.2, max: 3, doc: "a slow ball nearer than this is cleared"}
+  clear_speed: {type: number, default: 0.25, min: 0, max: 3, doc: "m/s: slower than this the ball is slow"}
+  velocity_s: {type: number, default: 0.1, min: 0.03, max: 1, doc: "the ball's velocity is measured over at least this"}
+  lost_after_s: {type: number, default: 1.0, min: 0.1, max: 10}
+vars:
+  bx: {type: number, default: 1.5, doc: "m: the ball's last ground position, robot frame, forward"}
+  by: {type: number, default: 0, doc: "m: likewise, left"}
+  ax: {type: number, default: 0, doc: "m: the ground position the velocity is measured from"}
+  ay: {type: number, default: 0}
+  at: {type: number, default: -1, doc: "s, state time of that position (< 0: none yet in this state)"}
+  vx: {type: number, default: 0, doc: "m/s: the ball's velocity, robot frame (negative: towards the keeper)"}
+  vy: {type: number, default: 0}
+  target_y: {type: number, default: 0, doc: "m, field frame: the place on the keeper's line between ball and goal centre"}
+  cam: {type: enum, values: [top, bottom], default: top, doc: "top for a far ball (and the far goal), bottom for a near one"}
+lua: |
+  function goal_x() return params.own_goal == 'blue' and Field.blue_goal_x or Field.yellow_goal_x end
+  -- +1 when the field lies towards +x from the goal.
+  function out_sign() return goal_x() < 0 and 1 or -1 end
+  function spot_x() return goal_x() + out_sign() * params.line_offset_m end
+  function heading() return out_sign() > 0 and 0 or 180 end
+  function ball_placed() return Perception.ball_visible and Perception.ball_ground_valid end
+  function speed() return math.sqrt(vx * vx + vy * vy) end
+  -- Where the shot crosses the keeper's line (robot frame y at x = 0), and in how long.
+  function time_to_line() return vx < 0 and bx / -vx or 1e9 end
+  function cross_y() return by + vy * math.min(time_to_line(), 10) end
+  function shot()
+    return at >= 0 and bx > 0 and vx < -params.shot_speed and time_to_line() < params.block_within_s
+       and math.abs(cross_y()) < Field.goal_width
+  end
+  -- On the keeper's line, on the segment from the goal's centre to the ball (field frame).
+  function place_y()
+    if not WalkToPose.localised then return target_y end
+    local th = math.rad(WalkToPose.theta_deg)
+    local fx = WalkToPose.x + math.cos(th) * bx - math.sin(th) * by
+    local fy = WalkToPose.y + math.sin(th) * bx + math.cos(th) * by
+    local depth = math.max(out_sign() * (fx - goal_x()), params.line_offset_m + 0.05)
+    local lim = Field.goal_width / 2 - 0.15
+    return math.max(-lim, math.min(lim, fy * params.line_offset_m / depth))
+  end
+  -- Velocity over at least velocity_s, smoothed: one frame's ground position is a few cm off.
+  function vel(v, now, was)
+    if at < 0 or state_time - at < params.velocity_s then return v end
+    local raw = (now - was) / (state_time - at)
+    return state_time - at > 0.5 and raw or 0.5 * v + 0.5 * raw
+  end
+  function moved() return at < 0 or state_time - at >= params.velocity_s end
+  function camera()
+    local d = math.sqrt(bx * bx + by * by)
+    if cam == 'top' and d < 0.6 then return 'bottom' end
+    if cam == 'bottom' and d > 0.9 then return 'top' end
+    return cam
+  end
+  -- The head looks at where the ball was last seen on the ground: the top camera with the ball
+  -- below the image's centre (the far goal then stays in view), the bottom one (mounted 40 deg
+  -- down) centred on it.
+  function look_pan() return math.deg(math.atan(by, bx)) end
+  function look_tilt()
+    local d = math.max(0.1, math.sqrt(bx * bx + by * by))
+    if cam == 'top' then return math.deg(math.atan(0.51, d)) - 10 end
+    return math.deg(math.atan(0.47, d)) - 40
+  end
+  function kick() return by >= 0 and 'kick_front_left' or 'kick_front_right' end
+  -- Where the ball must lie for a front kick (motions/README.md), to align to.
+  function align(axis)
+    local v = axis == 1 and bx - 0.17 or by - (by >= 0 and 0.07 or -0.07)
+    return math.max(-0.5, math.min(0.5, v))
+  end
+outputs:
+  cross_y: "cross_y()"
+  ball_vx: "vx"
+  target_y: "target_y"
+initial: Guard
+any:
+  - {to: Fallen, when: "Inertial.fallen", for: 0.3}
+states:
+  Guard:
+    activate:
+      Inertial: {}
+      Field: {$role: provider}
+      Perception: {stimulus: everything, camera: "cam", $role: provider}
+      Head: {mode: position, pan_deg: "look_pan()", tilt_deg: "look_tilt()"}
+      WalkToPose: {x: "spot_x()", y: "target_y", theta_deg: "heading()", tolerance_m: 0.05, search_s: 60}
+    on_enter: [{set: at, to: -1}]
+    transitions:
+      - {to: BlockLeft, when: "shot() and cross_y() > params.body_cover_m"}
+      - {to: BlockRight, when: "shot() and cross_y() < -params.body_cover_m"}
+      - {to: Clear, when: "ball_placed() and Perception.ball_distance < params.clear_distance_m and at >= 0 and speed() < params.clear_speed", for: 0.3}
+      - {to: Search, when: "Perception.ball_age > params.lost_after_s"}
+      - when: "ball_placed() and Perception.frame_fresh"
+        do:
+          - {set: bx, to: "Perception.ball_ground_x"}
+          - {set: by, to: "Perception.ball_ground_y"}
+          - {set: vx, to: "moved() and vel(vx, bx, ax) or vx"}
+          - {set: vy, to: "moved() and vel(vy, by, ay) or vy"}
+          - {set: ax, to: "moved() and bx or ax"}
+          - {set: ay, to: "moved() and by or ay"}
+          - {set: at, to: "moved() and state_time or at"}
+          - {set: target_y, to: "place_y()"}
+          - {set: cam, to: "camera()"}
+  BlockLeft:
+    activate:
+      Inertial: {}
+      Perception: {stimulus: ball, camera: "cam"}
+      Head: {mode: position, pan_deg: "look_pan()", tilt_deg: "look_tilt()"}
+      FixMove: {movement: keeper_block_left}
+    transitions:
+      - {to: Guard, when: "FixMove.done or FixMove.phase == 'failed'"}
+  BlockRight:
+    activate:
+      Inertial: {}
+      Perception: {stimulus: ball, camera: "cam"}
+      Head: {mode: position, pan_deg: "look_pan()", tilt_deg: "look_tilt()"}
+      FixMove: {movement: keeper_block_right}
+    transitions:
+      - {to: Guard, when: "FixMove.done or FixMove.phase == 'failed'"}
+  Search:
+    # The ball is lost: scan with the head (both cameras) without leaving the place.
+    activate:
+      Inertial: {}
+      Field: {$role: provider}
+      Perception: {stimulus: everything, $role: provider}
+      SearchBall: {turn: 0}
+      WalkToPose: {x: "spot_x()", y: "target_y", theta_deg: "heading()", tolerance_m: 0.05, search_s: 60}
+    transitions:
+      - to: Guard
+        when: "ball_placed()"
+        for: 0.1
+        do:
+          - {set: bx, to: "Perception.ball_ground_x"}
+          - {set: by, to: "Perception.ball_ground_y"}
+          - {set: cam, to: "Perception.active_camera"}
+  Clear:
+    # Walk to the ball: turn to it when it is off to the side, else straight.
+    activate:
+      Inertial: {}
+      Perception: {stimulus: ball, camera: "cam", $role: provider}
+      Head: {mode: position, pan_deg: "look_pan()", tilt_deg: "look_tilt()"}
+      Body: {v: "math.abs(look_pan()) < 20 and 1 or 0", w: "look_pan() > 0 and 0.6 or -0.6"}
+    on_enter: [{set: cam, to: bottom}]
+    transitions:
+      - {to: Kick, when: "ball_placed() and Perception.ball_distance < 0.3",
+         do: [{set: bx, to: "Perception.ball_ground_x"}, {set: by, to: "Perception.ball_ground_y"}]}
+      - {to: Return, when: "Perception.ball_age > params.lost_after_s or state_time > 20"}
+      - when: "ball_placed() and Perception.frame_fresh"
+        do:
+          - {set: bx, to: "Perception.ball_ground_x"}
+          - {set: by, to: "Perception.ball_ground_y"}
+          - {set: cam, to: "camera()"}
+  Kick:
+    activate:
+      Inertial: {}
+      Perception: {stimulus: ball, camera: bottom}
+      Head: {mode: position, pan_deg: "look_pan()", tilt_deg: "look_tilt()"}
+      FixMove: {movement: "kick()", align_x: "align(1)", align_y: "align(2)"}
+    transitions:
+      - {to: Return, when: "FixMove.done or FixMove.phase == 'failed'"}
+  Return:
+    # Back to the place on the line: look for the goals (each gives a pose) and the ball.
+    activate:
+      Inertial: {}
+      Field: {$role: provider}
+      ScanGoals: {look_for: everything}
+      WalkToPose: {x: "spot_x()", y: 0, theta_deg: "heading()", tolerance_m: 0.1, search_s: 6}
+    on_enter: [{set: cam, to: top}, {set: bx, to: 1.5}, {set: by, to: 0}]
+    transitions:
+      - {to: Guard, when: "WalkToPose.arrived or state_time > 40"}
+  Fallen:
+    activate:
+      Inertial: {}
+      FixMove: {movement: "Inertial.fallen_front and 'getup_front' or 'getup_back'", $restart: true}
+    transitions:
+      - {to: Return, when: "FixMove.done and not Inertial.fallen"}
+      - {to: Fallen, when: "FixMove.phase == 'failed' or (FixMove.done and Inertial.fallen)"}
