@@ -5,11 +5,15 @@
 # will pass (a fixed movement); clears a ball that comes close and slow by kicking it away;
 # gets up when fallen; and walks back to its place after a clearance, a get-up or a push.
 #
-# Where it is: WalkToPose's estimate, i.e. the pose Perception computes from the goal it faces
-# (the far one: a keeper facing the field cannot see its own), carried between fixes by the walk
-# it commands. Where the ball is: Perception's ground position (robot frame), turned into the
-# field frame with that estimate. The shot's velocity: differences of the ground position over
-# `velocity_s` (robot frame; the keeper barely moves while guarding).
+# Where it is: to get to its place (at the start, after a clearance or a get-up) WalkToPose's
+# estimate, i.e. the pose Perception computes from the goal it faces (the far one: a keeper facing
+# the field cannot see its own), carried between fixes by the walk it commands. On its line it
+# side-steps with GoStraight and keeps its y by odometry (vars: the side-steps it commanded times
+# the walk's sideways speed): a fix from the far goal, 5.6 m away, is now and then 0.25-0.6 m off
+# sideways, which would walk it off the line, while the odometry drifts by the walk's slip (8 %)
+# of the few decimetres it side-steps. Where the ball is: Perception's ground position (robot
+# frame), turned into the field frame with that pose. The shot's velocity: differences of the
+# ground position over `velocity_s` (robot frame; the keeper barely moves while guarding).
 #
 # Which goal is its own comes from `own_goal` (a colour) and the field config (Field), so a keeper
 # of either team works at either end.
@@ -23,6 +27,7 @@ params:
   shot_speed: {type: number, default: 0.3, min: 0.05, max: 5, doc: "m/s towards the keeper: a shot"}
   clear_distance_m: {type: number, default: 0.8, min: 0.2, max: 3, doc: "a slow ball nearer than this is cleared"}
   clear_speed: {type: number, default: 0.25, min: 0, max: 3, doc: "m/s: slower than this the ball is slow"}
+  sidestep_mps: {type: number, default: 0.05, min: 0.01, max: 1, doc: "the walk's sideways speed at GoStraight.sideways 1 (walk.max_sideways, nao_v32.yaml): the odometry"}
   velocity_s: {type: number, default: 0.1, min: 0.03, max: 1, doc: "the ball's velocity is measured over at least this"}
   lost_after_s: {type: number, default: 1.0, min: 0.1, max: 10}
 vars:
@@ -34,6 +39,11 @@ vars:
   vx: {type: number, default: 0, doc: "m/s: the ball's velocity, robot frame (negative: towards the keeper)"}
   vy: {type: number, default: 0}
   target_y: {type: number, default: 0, doc: "m, field frame: the place on the keeper's line between ball and goal centre"}
+  xk: {type: number, default: 0, doc: "m, field frame: the keeper's x on its line (from WalkToPose when it arrived)"}
+  yk: {type: number, default: 0, doc: "m, field frame: the keeper's y, by odometry while guarding"}
+  thk: {type: number, default: 0, doc: "deg, field frame: the keeper's heading (likewise)"}
+  cmd: {type: number, default: 0, doc: "the side-step commanded, GoStraight.sideways"}
+  odo_t: {type: number, default: 0, doc: "s, state time of the last odometry step"}
   cam: {type: enum, values: [top, bottom], default: top, doc: "top for a far ball (and the far goal), bottom for a near one"}
 lua: |
   function goal_x() return params.own_goal == 'blue' and Field.blue_goal_x or Field.yellow_goal_x end
@@ -42,23 +52,30 @@ lua: |
   function spot_x() return goal_x() + out_sign() * params.line_offset_m end
   function heading() return out_sign() > 0 and 0 or 180 end
   function ball_placed() return Perception.ball_visible and Perception.ball_ground_valid end
+  function fresh() return ball_placed() and Perception.frame_fresh end
   function speed() return math.sqrt(vx * vx + vy * vy) end
   -- Where the shot crosses the keeper's line (robot frame y at x = 0), and in how long.
   function time_to_line() return vx < 0 and bx / -vx or 1e9 end
   function cross_y() return by + vy * math.min(time_to_line(), 10) end
   function shot()
-    return at >= 0 and bx > 0 and vx < -params.shot_speed and time_to_line() < params.block_within_s
+    return at >= 0 and state_time > 0.3 and bx > 0 and vx < -params.shot_speed and time_to_line() < params.block_within_s
        and math.abs(cross_y()) < Field.goal_width
   end
   -- On the keeper's line, on the segment from the goal's centre to the ball (field frame).
   function place_y()
-    if not WalkToPose.localised then return target_y end
-    local th = math.rad(WalkToPose.theta_deg)
-    local fx = WalkToPose.x + math.cos(th) * bx - math.sin(th) * by
-    local fy = WalkToPose.y + math.sin(th) * bx + math.cos(th) * by
+    local th = math.rad(thk)
+    local fx = xk + math.cos(th) * bx - math.sin(th) * by
+    local fy = yk + math.sin(th) * bx + math.cos(th) * by
     local depth = math.max(out_sign() * (fx - goal_x()), params.line_offset_m + 0.05)
     local lim = Field.goal_width / 2 - 0.15
     return math.max(-lim, math.min(lim, fy * params.line_offset_m / depth))
+  end
+  -- The side-step towards target_y (robot frame: left is +y facing +x, -y facing -x), stopping
+  -- within 3 cm.
+  function sidestep()
+    local e = (target_y - yk) * out_sign()
+    if math.abs(e) < 0.03 then return 0 end
+    return math.max(-1, math.min(1, e / 0.1))
   end
   -- Velocity over at least velocity_s, smoothed: one frame's ground position is a few cm off.
   function vel(v, now, was)
@@ -92,7 +109,7 @@ outputs:
   cross_y: "cross_y()"
   ball_vx: "vx"
   target_y: "target_y"
-initial: Guard
+initial: Return
 any:
   - {to: Fallen, when: "Inertial.fallen", for: 0.3}
 states:
@@ -102,24 +119,31 @@ states:
       Field: {$role: provider}
       Perception: {stimulus: everything, camera: "cam", $role: provider}
       Head: {mode: position, pan_deg: "look_pan()", tilt_deg: "look_tilt()"}
-      WalkToPose: {x: "spot_x()", y: "target_y", theta_deg: "heading()", tolerance_m: 0.05, search_s: 60}
-    on_enter: [{set: at, to: -1}]
+      GoStraight: {speed: 0, sideways: "cmd"}
+    # A velocity from before (another state, the head swinging to the ball) is not this ball's.
+    on_enter: [{set: at, to: -1}, {set: vx, to: 0}, {set: vy, to: 0}, {set: cmd, to: 0}, {set: odo_t, to: 0}]
+    on_exit: [{set: cmd, to: 0}]
     transitions:
       - {to: BlockLeft, when: "shot() and cross_y() > params.body_cover_m"}
       - {to: BlockRight, when: "shot() and cross_y() < -params.body_cover_m"}
       - {to: Clear, when: "ball_placed() and Perception.ball_distance < params.clear_distance_m and at >= 0 and speed() < params.clear_speed", for: 0.3}
-      - {to: Search, when: "Perception.ball_age > params.lost_after_s"}
-      - when: "ball_placed() and Perception.frame_fresh"
+      # Lost, or never seen since it came here (ball_age counts only from a first sighting).
+      - {to: Search, when: "Perception.ball_age > params.lost_after_s or (at < 0 and state_time > params.lost_after_s)"}
+      # Every step: the odometry of the last side-step, the ball if seen, the place, the next step.
+      - when: "true"
         do:
-          - {set: bx, to: "Perception.ball_ground_x"}
-          - {set: by, to: "Perception.ball_ground_y"}
-          - {set: vx, to: "moved() and vel(vx, bx, ax) or vx"}
-          - {set: vy, to: "moved() and vel(vy, by, ay) or vy"}
-          - {set: ax, to: "moved() and bx or ax"}
-          - {set: ay, to: "moved() and by or ay"}
-          - {set: at, to: "moved() and state_time or at"}
+          - {set: yk, to: "yk + out_sign() * cmd * params.sidestep_mps * (state_time - odo_t)"}
+          - {set: odo_t, to: "state_time"}
+          - {set: bx, to: "fresh() and Perception.ball_ground_x or bx"}
+          - {set: by, to: "fresh() and Perception.ball_ground_y or by"}
+          - {set: vx, to: "fresh() and moved() and vel(vx, bx, ax) or vx"}
+          - {set: vy, to: "fresh() and moved() and vel(vy, by, ay) or vy"}
+          - {set: ax, to: "fresh() and moved() and bx or ax"}
+          - {set: ay, to: "fresh() and moved() and by or ay"}
+          - {set: at, to: "fresh() and moved() and state_time or at"}
           - {set: target_y, to: "place_y()"}
           - {set: cam, to: "camera()"}
+          - {set: cmd, to: "sidestep()"}
   BlockLeft:
     activate:
       Inertial: {}
@@ -143,7 +167,6 @@ states:
       Field: {$role: provider}
       Perception: {stimulus: everything, $role: provider}
       SearchBall: {turn: 0}
-      WalkToPose: {x: "spot_x()", y: "target_y", theta_deg: "heading()", tolerance_m: 0.05, search_s: 60}
     transitions:
       - to: Guard
         when: "ball_placed()"
@@ -178,15 +201,17 @@ states:
     transitions:
       - {to: Return, when: "FixMove.done or FixMove.phase == 'failed'"}
   Return:
-    # Back to the place on the line: look for the goals (each gives a pose) and the ball.
+    # To the place on the line (at the start too): look for the goals (each gives a pose).
     activate:
       Inertial: {}
       Field: {$role: provider}
       ScanGoals: {look_for: everything}
-      WalkToPose: {x: "spot_x()", y: 0, theta_deg: "heading()", tolerance_m: 0.1, search_s: 6}
+      WalkToPose: {x: "spot_x()", y: 0, theta_deg: "heading()", tolerance_m: 0.06, search_s: 6}
     on_enter: [{set: cam, to: top}, {set: bx, to: 1.5}, {set: by, to: 0}]
     transitions:
-      - {to: Guard, when: "WalkToPose.arrived or state_time > 40"}
+      - to: Guard
+        when: "WalkToPose.arrived or (WalkToPose.localised and state_time > 30)"
+        do: [{set: xk, to: "WalkToPose.x"}, {set: yk, to: "WalkToPose.y"}, {set: thk, to: "WalkToPose.theta_deg"}, {set: target_y, to: "WalkToPose.y"}]
   Fallen:
     activate:
       Inertial: {}
