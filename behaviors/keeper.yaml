@@ -23,6 +23,7 @@ params:
   own_goal: {type: enum, values: [yellow, blue], default: yellow, doc: "the goal behind the keeper, which it defends"}
   line_offset_m: {type: number, default: 0.35, min: 0, max: 0.6, doc: "where it stands: this far in front of the goal line (the penalty area is 0.6 deep); further out narrows the angle, nearer gives more time"}
   body_cover_m: {type: number, default: 0.1, min: 0, max: 0.3, doc: "a ball passing this close to the body's centre is stopped by the body: no block"}
+  step_reach_m: {type: number, default: 0.18, min: 0, max: 0.3, doc: "a ball passing within this (and beyond body_cover_m) is met by the short block (keeper_step_*), further out by the long one (keeper_block_*)"}
   block_within_s: {type: number, default: 0.7, min: 0.1, max: 3, doc: "block when the ball will reach the keeper's line within this"}
   shot_speed: {type: number, default: 0.3, min: 0.05, max: 5, doc: "m/s towards the keeper: a shot"}
   clear_distance_m: {type: number, default: 0.8, min: 0.2, max: 3, doc: "a slow ball nearer than this is cleared"}
@@ -30,6 +31,7 @@ params:
   sidestep_mps: {type: number, default: 0.05, min: 0.01, max: 1, doc: "the walk's sideways speed at GoStraight.sideways 1 (walk.max_sideways, nao_v32.yaml): the odometry"}
   velocity_s: {type: number, default: 0.1, min: 0.03, max: 1, doc: "the ball's velocity is measured over at least this"}
   lost_after_s: {type: number, default: 1.0, min: 0.1, max: 10}
+  placed_within_m: {type: number, default: 0.3, min: 0, max: 2, doc: "at the start, a pose this near its place means it was placed there (by hand, as a keeper may be): it guards from its place, since a pose from the far goal scatters by 0.1-0.15 m sideways"}
 vars:
   bx: {type: number, default: 1.5, doc: "m: the ball's last ground position, robot frame, forward"}
   by: {type: number, default: 0, doc: "m: likewise, left"}
@@ -99,6 +101,16 @@ lua: |
     if cam == 'top' then return math.deg(math.atan(0.51, d)) - 10 end
     return math.deg(math.atan(0.47, d)) - 40
   end
+  -- Near enough to guard from here (the side-steps take it the rest of the way): a shot may come
+  -- while WalkToPose settles to its tolerance on fixes that scatter by a few centimetres.
+  function near_place()
+    local turn = (WalkToPose.theta_deg - heading() + 180) % 360 - 180
+    return WalkToPose.localised and WalkToPose.distance_m < 0.15 and math.abs(turn) < 10
+  end
+  -- The short block for a ball passing near the body, the long one further out.
+  function block(side)
+    return (math.abs(cross_y()) < params.step_reach_m and 'keeper_step_' or 'keeper_block_') .. side
+  end
   function kick() return by >= 0 and 'kick_front_left' or 'kick_front_right' end
   -- Where the ball must lie for a front kick (motions/README.md), to align to.
   function align(axis)
@@ -109,10 +121,22 @@ outputs:
   cross_y: "cross_y()"
   ball_vx: "vx"
   target_y: "target_y"
-initial: Return
+initial: Start
 any:
   - {to: Fallen, when: "Inertial.fallen", for: 0.3}
 states:
+  Start:
+    # A second of poses from the goals: placed at its place, it guards from there; else it walks there.
+    activate:
+      Inertial: {}
+      Field: {$role: provider}
+      ScanGoals: {look_for: everything, pan_deg: 40, sweep_s: 2}
+      WalkToPose: {x: "spot_x()", y: 0, theta_deg: "heading()", tolerance_m: 0.06, search_s: 6}
+    transitions:
+      - to: Guard
+        when: "state_time > 1 and WalkToPose.localised and WalkToPose.distance_m < params.placed_within_m"
+        do: [{set: xk, to: "spot_x()"}, {set: yk, to: 0}, {set: thk, to: "heading()"}, {set: target_y, to: 0}]
+      - {to: Return, when: "state_time > 1 and WalkToPose.localised or state_time > 8"}
   Guard:
     activate:
       Inertial: {}
@@ -149,7 +173,7 @@ states:
       Inertial: {}
       Perception: {stimulus: ball, camera: "cam"}
       Head: {mode: position, pan_deg: "look_pan()", tilt_deg: "look_tilt()"}
-      FixMove: {movement: keeper_block_left}
+      FixMove: {movement: "block('left')"}
     transitions:
       - {to: Guard, when: "FixMove.done or FixMove.phase == 'failed'"}
   BlockRight:
@@ -157,7 +181,7 @@ states:
       Inertial: {}
       Perception: {stimulus: ball, camera: "cam"}
       Head: {mode: position, pan_deg: "look_pan()", tilt_deg: "look_tilt()"}
-      FixMove: {movement: keeper_block_right}
+      FixMove: {movement: "block('right')"}
     transitions:
       - {to: Guard, when: "FixMove.done or FixMove.phase == 'failed'"}
   Search:
@@ -205,13 +229,21 @@ states:
     activate:
       Inertial: {}
       Field: {$role: provider}
-      ScanGoals: {look_for: everything}
+      ScanGoals: {look_for: everything, pan_deg: 40, sweep_s: 2}
       WalkToPose: {x: "spot_x()", y: 0, theta_deg: "heading()", tolerance_m: 0.06, search_s: 6}
     on_enter: [{set: cam, to: top}, {set: bx, to: 1.5}, {set: by, to: 0}]
     transitions:
       - to: Guard
-        when: "WalkToPose.arrived or (WalkToPose.localised and state_time > 30)"
-        do: [{set: xk, to: "WalkToPose.x"}, {set: yk, to: "WalkToPose.y"}, {set: thk, to: "WalkToPose.theta_deg"}, {set: target_y, to: "WalkToPose.y"}]
+        # A second of fixes first: one fix from the far goal may be 0.1-0.3 m off, several average out.
+        when: "state_time > 1 and (WalkToPose.arrived or near_place() or (WalkToPose.localised and state_time > 30))"
+        do:
+          - {set: xk, to: "WalkToPose.x"}
+          - {set: yk, to: "WalkToPose.y"}
+          - {set: thk, to: "WalkToPose.theta_deg"}
+          - {set: target_y, to: "WalkToPose.y"}
+          # the ball if ScanGoals has it in view now, so that the head turns to it
+          - {set: bx, to: "ball_placed() and Perception.ball_ground_x or bx"}
+          - {set: by, to: "ball_placed() and Perception.ball_ground_y or by"}
   Fallen:
     activate:
       Inertial: {}

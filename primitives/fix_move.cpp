@@ -33,11 +33,11 @@ struct FixMove : Component {
   FixMove() : Component(50.0) {}
 
   // The paper's set: three kicks x two legs, two get-ups; and the keeper's blocks (a leg spread
-  // sideways). Each is motions/<name>.mov.
+  // sideways, short and long). Each is motions/<name>.mov.
   EnumIn<> movement = enum_in("movement",
                               {"kick_front_left", "kick_front_right", "kick_diagonal_left", "kick_diagonal_right",
                                "kick_lateral_left", "kick_lateral_right", "getup_front", "getup_back",
-                               "keeper_block_left", "keeper_block_right"},
+                               "keeper_step_left", "keeper_step_right", "keeper_block_left", "keeper_block_right"},
                               0, "the movement file to play");
   NumberIn align_x = number_in("align_x", 0, -0.5, 0.5, "walk this far forward (+) first, metres");
   NumberIn align_y = number_in("align_y", 0, -0.5, 0.5, "walk this far left (+) first, metres");

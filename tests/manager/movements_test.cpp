@@ -23,7 +23,7 @@ std::string save_body(const std::string& text, const json& base = nullptr) { ret
 TEST(ManagerMovements, ListAndReadWithTheRobotsJointLimits) {
   ManagedSim m;
   const json list = m.get("/api/v1/movements");
-  ASSERT_EQ(list["movements"].size(), 10u) << list.dump();
+  ASSERT_EQ(list["movements"].size(), 12u) << list.dump();
   EXPECT_EQ(list["movements"][0]["name"], "getup_back");
   EXPECT_NEAR(list["robot"]["joints"]["HeadPitch"]["max"].get<double>(), 29.5, 1e-9) << "degrees, from platform/config";
   EXPECT_NEAR(list["robot"]["standing"]["LKneePitch"].get<double>(), 50, 1e-9);
