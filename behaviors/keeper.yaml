@@ -5,9 +5,11 @@
 # will pass (a fixed movement); clears a ball that comes close and slow by kicking it away;
 # gets up when fallen; and walks back to its place after a clearance, a get-up or a push.
 #
-# Where it is: to get to its place (at the start, after a clearance or a get-up) WalkToPose's
-# estimate, i.e. the pose Perception computes from the goal it faces (the far one: a keeper facing
-# the field cannot see its own), carried between fixes by the walk it commands. On its line it
+# Where it is: at the start, its place if the goals put it within placed_within_m of it (a keeper
+# placed by hand); to get to its place (from elsewhere at the start, after a clearance or a
+# get-up) WalkToPose's estimate, i.e. the pose Perception computes from the goal it faces (the far
+# one: a keeper facing the field cannot see its own), carried between fixes by the walk it
+# commands. On its line it
 # side-steps with GoStraight and keeps its y by odometry (vars: the side-steps it commanded times
 # the walk's sideways speed): a fix from the far goal, 5.6 m away, is now and then 0.25-0.6 m off
 # sideways, which would walk it off the line, while the odometry drifts by the walk's slip (8 %)

@@ -98,7 +98,7 @@ TEST(ManagerMovements, ASaveShowsTheDiffAgainstDiskBeforeItOverwrites) {
   a = m.client().put("/api/v1/movements/wave", save_body("wave\nRShoulderPitch\n-20 90\n0.5 1.5\n"));
   ASSERT_EQ(a.status, 200) << a.body;
   EXPECT_EQ(a.json()["diff"], "+wave\n+RShoulderPitch\n+-20 90\n+0.5 1.5\n");
-  EXPECT_EQ(m.get("/api/v1/movements")["movements"].size(), 9u);
+  EXPECT_EQ(m.get("/api/v1/movements")["movements"].size(), 13u);  // the 12 shipped and this one
 }
 
 TEST(ManagerMovements, WritesNeedTheTokenAndNamesStayInTheFolder) {
