@@ -107,7 +107,7 @@ TEST(MovementFile, AllShippedMotionsParseAndRoundTrip) {
     EXPECT_EQ(again.value->joints, p.value->joints);
     ++n;
   }
-  EXPECT_EQ(n, 8);
+  EXPECT_EQ(n, 12);  // six kicks, two get-ups, the keeper's four blocks
 }
 
 // Found by fuzz_movement: fixed decimals wrote a time of 4e-8 s as 0.000, which the parser refuses.

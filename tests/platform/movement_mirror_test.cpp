@@ -59,7 +59,7 @@ TEST(MovementMirror, MirroringTwiceGivesTheOriginalForEveryShippedMovement) {
     EXPECT_NE(once.joints, s.joints) << s.name << " uses joints of one side at least";
     ++n;
   }
-  EXPECT_EQ(n, 8);
+  EXPECT_EQ(n, 12);  // six kicks, two get-ups, the keeper's four blocks
 }
 
 // The shipped left kicks were made as mirrors of the right ones: for the diagonal and lateral
