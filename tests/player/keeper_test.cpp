@@ -92,15 +92,18 @@ std::string shot_line(const char* name, double aim, const KeeperRun& k) {
 TEST(Keeper, SavesAtLeastOneOfThreeStraightShotsFromThePenaltyMark) {
   const double side = 0.3;  // m: halfway between the centre and a post's inner edge is 0.35
   std::string report;
-  int saves = 0;
+  int saves = 0, side_saves = 0;
   for (const auto& [name, aim] : {std::pair{"centre", 0.0}, std::pair{"left", side}, std::pair{"right", -side}}) {
     const KeeperRun k = run_keeper(penalty_shot(aim));
     ASSERT_TRUE(k.result.ran) << to_text(k.result.diagnostics);
     saves += saved(k);
+    side_saves += aim != 0 && saved(k);
     report += shot_line(name, aim, k);
   }
   std::printf("%s%d of 3 saved\n", report.c_str(), saves);
   EXPECT_GE(saves, 1) << report;
+  // A keeper standing still stops the centre shot with its body; one to the side needs a block.
+  EXPECT_GE(side_saves, 1) << report;
 }
 
 // Shots at random aims within the goal, seeded; the save rate is printed (not a ctest: run with
