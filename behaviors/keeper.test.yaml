@@ -79,7 +79,8 @@ cases:
     expect:
       - {at: 1.45, state: Guard, vars: {vx: 0}}
       - at: 1.85
-        state: BlockLeft
+        state: Block
+        vars: {side: left}
         active: {Inertial: {}, Perception: {stimulus: ball}, Head: {mode: position}, FixMove: {movement: keeper_block_left}}
         outputs: {cross_y: "> 0.1"}
   - name: the same shot to its right is blocked with the right leg
@@ -93,7 +94,7 @@ cases:
       - {at: 1.8, Perception: {ball_ground_x: 0.65, ball_ground_y: -0.16}}
       - {at: 2, FixMove: {done: true}}
     expect:
-      - {at: 1.85, state: BlockRight, active: {Inertial: {}, Perception: {}, Head: {}, FixMove: {movement: keeper_block_right}}}
+      - {at: 1.85, state: Block, vars: {side: right}, active: {Inertial: {}, Perception: {}, Head: {}, FixMove: {movement: keeper_block_right}}}
       - {at: 2.05, state: Guard, vars: {vx: 0}}
   - name: a shot passing close to its left is met by the short block
     stubs:
@@ -106,7 +107,7 @@ cases:
       - {at: 1.7, Perception: {ball_ground_x: 0.85, ball_ground_y: 0.06}}
       - {at: 1.8, Perception: {ball_ground_x: 0.65, ball_ground_y: 0.08}}
     expect:
-      - {at: 1.85, state: BlockLeft, outputs: {cross_y: "< 0.18"}, active: {Inertial: {}, Perception: {}, Head: {}, FixMove: {movement: keeper_step_left}}}
+      - {at: 1.85, state: Block, vars: {side: left}, outputs: {cross_y: "< 0.18"}, active: {Inertial: {}, Perception: {}, Head: {}, FixMove: {movement: keeper_step_left}}}
   - name: a shot at its body is left to the body
     stubs:
       - {at: 0, Field: {yellow_goal_x: -3, blue_goal_x: 3, goal_width: 1.4}}

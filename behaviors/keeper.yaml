@@ -48,6 +48,7 @@ vars:
   thk: {type: number, default: 0, doc: "deg, field frame: the keeper's heading (likewise)"}
   cmd: {type: number, default: 0, doc: "the side-step commanded, GoStraight.sideways"}
   odo_t: {type: number, default: 0, doc: "s, state time of the last odometry step"}
+  side: {type: enum, values: [left, right], default: left, doc: "the side the shot passes, which the block covers"}
   cam: {type: enum, values: [top, bottom], default: top, doc: "top for a far ball (and the far goal), bottom for a near one"}
 lua: |
   function goal_x() return params.own_goal == 'blue' and Field.blue_goal_x or Field.yellow_goal_x end
@@ -150,8 +151,8 @@ states:
     on_enter: [{set: at, to: -1}, {set: vx, to: 0}, {set: vy, to: 0}, {set: cmd, to: 0}, {set: odo_t, to: 0}]
     on_exit: [{set: cmd, to: 0}]
     transitions:
-      - {to: BlockLeft, when: "shot() and cross_y() > params.body_cover_m"}
-      - {to: BlockRight, when: "shot() and cross_y() < -params.body_cover_m"}
+      - {to: Block, when: "shot() and math.abs(cross_y()) > params.body_cover_m",
+         do: [{set: side, to: "cross_y() > 0 and 'left' or 'right'"}]}
       - {to: Clear, when: "ball_placed() and Perception.ball_distance < params.clear_distance_m and at >= 0 and speed() < params.clear_speed", for: 0.3}
       # Lost, or never seen since it came here (ball_age counts only from a first sighting).
       - {to: Search, when: "Perception.ball_age > params.lost_after_s or (at < 0 and state_time > params.lost_after_s)"}
@@ -170,20 +171,12 @@ states:
           - {set: target_y, to: "place_y()"}
           - {set: cam, to: "camera()"}
           - {set: cmd, to: "sidestep()"}
-  BlockLeft:
+  Block:
     activate:
       Inertial: {}
       Perception: {stimulus: ball, camera: "cam"}
       Head: {mode: position, pan_deg: "look_pan()", tilt_deg: "look_tilt()"}
-      FixMove: {movement: "block('left')"}
-    transitions:
-      - {to: Guard, when: "FixMove.done or FixMove.phase == 'failed'"}
-  BlockRight:
-    activate:
-      Inertial: {}
-      Perception: {stimulus: ball, camera: "cam"}
-      Head: {mode: position, pan_deg: "look_pan()", tilt_deg: "look_tilt()"}
-      FixMove: {movement: "block('right')"}
+      FixMove: {movement: "block(side)"}
     transitions:
       - {to: Guard, when: "FixMove.done or FixMove.phase == 'failed'"}
   Search:
