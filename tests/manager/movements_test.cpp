@@ -23,7 +23,7 @@ std::string save_body(const std::string& text, const json& base = nullptr) { ret
 TEST(ManagerMovements, ListAndReadWithTheRobotsJointLimits) {
   ManagedSim m;
   const json list = m.get("/api/v1/movements");
-  ASSERT_EQ(list["movements"].size(), 8u) << list.dump();
+  ASSERT_EQ(list["movements"].size(), 12u) << list.dump();
   EXPECT_EQ(list["movements"][0]["name"], "getup_back");
   EXPECT_NEAR(list["robot"]["joints"]["HeadPitch"]["max"].get<double>(), 29.5, 1e-9) << "degrees, from platform/config";
   EXPECT_NEAR(list["robot"]["standing"]["LKneePitch"].get<double>(), 50, 1e-9);
@@ -98,7 +98,7 @@ TEST(ManagerMovements, ASaveShowsTheDiffAgainstDiskBeforeItOverwrites) {
   a = m.client().put("/api/v1/movements/wave", save_body("wave\nRShoulderPitch\n-20 90\n0.5 1.5\n"));
   ASSERT_EQ(a.status, 200) << a.body;
   EXPECT_EQ(a.json()["diff"], "+wave\n+RShoulderPitch\n+-20 90\n+0.5 1.5\n");
-  EXPECT_EQ(m.get("/api/v1/movements")["movements"].size(), 9u);
+  EXPECT_EQ(m.get("/api/v1/movements")["movements"].size(), 13u);  // the 12 shipped and this one
 }
 
 TEST(ManagerMovements, WritesNeedTheTokenAndNamesStayInTheFolder) {
