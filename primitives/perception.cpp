@@ -5,6 +5,7 @@
 // stimuli of their own.
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "engine/core/component.hpp"
 #include "engine/core/registry.hpp"
@@ -74,6 +75,7 @@ class Perception : public Component {
     auto field = platform::load_field_config(field_path);
     if (!field) throw std::runtime_error(field.message());
     field_ = *field.value;
+    if (settings && settings->attacks_minus_x) std::swap(field_.plus_x_goal, field_.minus_x_goal);
     loaded_ = true;
   }
 

@@ -7,6 +7,7 @@
 #include "tools/command.hpp"
 #include "tools/manager/access.hpp"
 #include "tools/runner/game_session.hpp"
+#include "tools/runner/match_run.hpp"
 #include "tools/runner/sim_run.hpp"
 #include "tools/runner/summary.hpp"
 
@@ -35,6 +36,49 @@ struct SimArgs {
   double speed = -1;  // -1: real time with the Manager, as fast as it goes without
 };
 
+// A scenario's `robots:`: every robot with its own engine, log folder and Manager (the
+// --manager port plus the robot's index, unless its entry says otherwise).
+int run_robots(const SimArgs& a, const platform::Scenario& sc, const manager::ListenAddress& manager_at) {
+  if (sc.game) {
+    std::cerr << sc.file << ": error: a game: section with several robots is not supported yet\n";
+    return 1;
+  }
+  MatchRunOptions o;
+  o.out = a.out;
+  o.motions = a.motions;
+  o.watch = !a.no_watch;
+  o.run.summary_png = a.out + "/replay.png";
+  o.run.replay_dir = a.out + "/replay";
+  o.run.replay_every = 2.0;
+  o.run.progress = &std::cout;
+  o.run.realtime = a.realtime || (manager_at.off && a.speed > 0);
+  if (!manager_at.off) {
+    manager::ManagerOptions m;
+    m.listen = manager_at;
+    m.token_file = a.manager_token_file;
+    m.calibration_dir = a.out + "/calibration";
+    m.camera_settings_file = !sc.camera_settings.empty() ? sc.camera_settings : a.out + "/camera_settings.yaml";
+    m.speed = a.speed >= 0 ? a.speed : 1.0;
+    o.manager = m;
+    o.on_manager = [](const std::string& robot, const manager::ManagerSession& s, const std::string& note) {
+      if (!note.empty()) std::cout << note << "\n";
+      std::cout << "manager of " << robot << ": " << s.url_with_token() << "\n" << std::flush;
+    };
+  }
+  std::filesystem::create_directories(a.out);
+  for (const auto& r : sc.robots)
+    std::cout << "robot " << r.name << " (" << (r.team == platform::sim::Team::Red ? "red" : "blue") << " " << r.role
+              << ", root " << r.root << ") at (" << r.pose.x() << ", " << r.pose.y() << ", " << r.pose.z() << " rad)\n";
+  const MatchRunResult r = run_match(sc, o);
+  if (!r.ran) {
+    std::cerr << to_text(r.diagnostics);
+    return 1;
+  }
+  std::cout << format_match_summary(r) << "event logs: " << a.out << "/run.jsonl (the world) and " << a.out
+            << "/robot-<name>/run.jsonl\n";
+  return 0;
+}
+
 int run(const SimArgs& a) {
   std::string error;
   const auto manager_at = manager::parse_listen_address(a.manager, error);
@@ -57,6 +101,7 @@ int run(const SimArgs& a) {
     std::cout << "random start, seed " << seed << " (rerun with --seed " << seed << ")\n";
   }
   if (!a.camera_settings.empty()) sc.camera_settings = std::filesystem::absolute(a.camera_settings).string();
+  if (!sc.robots.empty()) return run_robots(a, sc, *manager_at);
   // The game: the scenario's own (a `game:` section), or the league's defaults with --game.
   const bool listen = a.gamecontroller == "listen";
   const bool simulated = !listen && (a.game || a.gamecontroller == "sim" || sc.game);

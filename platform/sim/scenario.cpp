@@ -27,7 +27,7 @@ Result<Scenario> parse_scenario(const std::string& text, const std::string& file
   if (!root) return r.result(Scenario{});
   Scenario s;
   s.file = file;
-  r.check_keys(root, {"seed", "duration", "robot", "ball", "events", "robot_config", "field_config", "sim_config", "camera_settings", "game"});
+  r.check_keys(root, {"seed", "duration", "robot", "ball", "events", "robot_config", "field_config", "sim_config", "camera_settings", "game", "robots"});
   if (const YAML::Node seed = root["seed"]) {
     std::int64_t v = 0;
     const NumberProblem p = is_plain(seed) ? read_integer(seed.Scalar(), v) : NumberProblem::NotANumber;
@@ -45,6 +45,12 @@ Result<Scenario> parse_scenario(const std::string& text, const std::string& file
                                    r.number(rb, "theta", s.robot_pose.z()));
     s.head_yaw = r.number(rb, "head_yaw", 0.0);
     s.head_pitch = r.number(rb, "head_pitch", 0.0);
+  }
+  if (const YAML::Node rs = root["robots"]) {
+    if (root["robot"])
+      r.error(rs, "robots replaces robot: place the first robot in the list");
+    else
+      read_scenario_robots(r, rs, file, s.robots);
   }
   if (root["ball"]) {
     const YAML::Node b = r.map(root, "ball");

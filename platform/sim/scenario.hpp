@@ -4,6 +4,8 @@
 //   seed: 1
 //   duration: 60
 //   robot: {x: -1.0, y: 0.0, theta: 0.0, head_yaw: 0.0, head_pitch: 0.3}   # metres, radians
+//   # or, instead of robot:, several playing robots (scenario_robots.hpp):
+//   # robots: [{name: red-forward, team: red, x: -1, y: 0}, {name: blue-keeper, team: blue, role: keeper, x: 2.9}]
 //   ball: {x: 0.0, y: 0.0, vx: 0.0, vy: 0.0}
 //   events:
 //     - {t: 10.0, push: {direction: front}}           # falls on its front
@@ -26,6 +28,7 @@
 
 #include "engine/files/result.hpp"
 #include "platform/sim/game_script.hpp"
+#include "platform/sim/scenario_robots.hpp"
 #include "platform/sim/world.hpp"
 
 namespace activa::platform {
@@ -48,6 +51,7 @@ struct Scenario {
   Eigen::Vector3d robot_pose = Eigen::Vector3d(-1.0, 0.0, 0.0);
   double head_yaw = 0.0;
   double head_pitch = 0.0;
+  std::vector<ScenarioRobot> robots;  // several playing robots; empty: the one `robot:`
   Eigen::Vector2d ball = Eigen::Vector2d::Zero();
   Eigen::Vector2d ball_velocity = Eigen::Vector2d::Zero();
   std::vector<ScenarioEvent> events;  // sorted by time (stable: same-time events keep file order)

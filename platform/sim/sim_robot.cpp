@@ -54,6 +54,11 @@ SimRobot::SimRobot(const RobotConfig& cfg, const SimParams& sim, World& world, s
   next_frame_ = world_.time();
 }
 
+void SimRobot::emit(const char* type, nlohmann::json fields) {
+  if (!name_.empty()) fields["robot"] = name_;
+  world_.emit(type, std::move(fields));
+}
+
 // ---------------------------------------------------------------- interface
 
 void SimRobot::select_camera(CameraId id) {
@@ -61,7 +66,7 @@ void SimRobot::select_camera(CameraId id) {
   camera_ = id;
   frame_valid_ = false;  // no frame until the new camera delivers one
   next_frame_ = world_.time() + cfg_.switch_latency;
-  world_.emit("camera_switch", {{"camera", id == CameraId::Top ? "top" : "bottom"}});
+  emit("camera_switch", {{"camera", id == CameraId::Top ? "top" : "bottom"}});
 }
 
 void SimRobot::set_head_target(double yaw, double pitch) {
@@ -112,7 +117,7 @@ void SimRobot::play(const JointSequence& seq) {
     const GetUpSides s = getup_sides(seq_, cfg_);
     if ((side_ == FallSide::Front && s.front) || (side_ == FallSide::Back && s.back)) stance_ = Stance::GettingUp;
   }
-  world_.emit("movement", {{"name", seq_.name}, {"id", status_.id}, {"getting_up", stance_ == Stance::GettingUp}});
+  emit("movement", {{"name", seq_.name}, {"id", status_.id}, {"getting_up", stance_ == Stance::GettingUp}});
 }
 
 Sonar SimRobot::sonar() const {
@@ -192,7 +197,7 @@ void SimRobot::push(FallSide falls_on) {
   world_.bodies()[body_].vel.setZero();
   if (status_.playing) status_.playing = false;  // the movement is aborted, not done
   for (const auto& [joint, angle] : cfg_.lying) angles_[index_.at(joint)] = angle;  // limp
-  world_.emit("fall", {{"side", falls_on == FallSide::Front ? "front" : "back"}});
+  emit("fall", {{"side", falls_on == FallSide::Front ? "front" : "back"}});
 }
 
 // ---------------------------------------------------------------- stepping
@@ -285,11 +290,11 @@ void SimRobot::step_movement(double t_end, double h) {
       stance_ = Stance::Upright;
       side_ = FallSide::None;
       torso_ = TorsoPose{standing_height_, 0.0, 0.0};
-      world_.emit("getup", {{"name", seq_.name}});
+      emit("getup", {{"name", seq_.name}});
     } else if (stance_ == Stance::Lying) {
-      world_.emit("getup_failed", {{"name", seq_.name}});
+      emit("getup_failed", {{"name", seq_.name}});
     }
-    world_.emit("movement_done", {{"name", seq_.name}, {"id", status_.id}});
+    emit("movement_done", {{"name", seq_.name}, {"id", status_.id}});
   }
 }
 
@@ -332,8 +337,15 @@ void SimRobot::step_walk(double h) {
   if (hit > cfg_.fall.collision_speed && stance_ == Stance::Upright) {
     // Ran into something hard: falls backwards off it.
     push(FallSide::Back);
-    world_.emit("collision", {{"speed", hit}});
+    emit("collision", {{"speed", hit}});
   }
+  if (b.pushed_speed > cfg_.fall.collision_speed && stance_ == Stance::Upright) {
+    // Another robot ran into this one hard: it falls the way it was pushed.
+    const double along = b.pushed_dir.dot(Eigen::Vector2d(std::cos(b.pose.z()), std::sin(b.pose.z())));
+    push(along >= 0 ? FallSide::Front : FallSide::Back);
+    emit("pushed", {{"speed", b.pushed_speed}});
+  }
+  b.pushed_speed = 0.0;
 }
 
 LegAngles SimRobot::leg(bool left) const {
@@ -381,7 +393,7 @@ void SimRobot::step_kicks(double h) {
       const Eigen::Vector2d dir = v_foot / foot_speed;
       if (ball.vel.dot(dir) < speed) ball.vel = dir * speed;
       const double rel = wrap(std::atan2(dir.y(), dir.x()) - me.pose.z());
-      world_.emit("kick", {{"leg", left ? "left" : "right"},
+      emit("kick", {{"leg", left ? "left" : "right"},
                            {"speed", speed},
                            {"direction_deg", degrees(rel)},
                            {"foot_speed", foot_speed}});
@@ -395,6 +407,7 @@ void SimRobot::step_kicks(double h) {
     const double horiz = std::sqrt(std::max(0.0, reach * reach - dz * dz));
     if (d.head<2>().norm() < horiz) ball.pos = closest.head<2>() + n * horiz;
     touching_[i] = true;
+    world_.touch_ball(body_);
   }
   feet_valid_ = true;
 }

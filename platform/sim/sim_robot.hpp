@@ -68,6 +68,10 @@ class SimRobot : public Robot {
 
   // --- Ground truth and set-up, for tests, scenarios and logs only ---
   const Body& body() const { return world_.bodies()[body_]; }
+  std::size_t body_index() const { return body_; }
+  // Among several robots: its name tags the world events it causes ({"robot": name}); none alone.
+  void set_name(std::string name) { name_ = std::move(name); }
+  const std::string& name() const { return name_; }
   void set_pose(const Eigen::Vector3d& pose);
   void set_head_angles(double yaw, double pitch);  // immediately, clamped
   // A hand moving a joint whose stiffness is 0 (the simulator's stand-in for a person posing the
@@ -90,10 +94,12 @@ class SimRobot : public Robot {
   void move_joint(std::size_t j, double target, double h);
   LegAngles leg(bool left) const;
   std::size_t idx(const char* joint) const { return index_.at(joint); }
+  void emit(const char* type, nlohmann::json fields);
 
   RobotConfig cfg_;
   World& world_;
   std::size_t body_;
+  std::string name_;
   Rng rng_;
   Renderer renderer_;
   std::array<CameraEffect, 2> effects_;  // per CameraId

@@ -9,13 +9,54 @@
 namespace activa::platform::sim {
 namespace {
 double r6(double v) { return std::round(v * 1e6) / 1e6; }
+
+// Robot i's seed: the scenario's for robot 0 (as alone), its own stream for the others.
+std::uint64_t robot_seed(std::uint64_t seed, std::size_t i) {
+  if (i == 0) return seed;
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (i + 1000);  // splitmix64
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+nlohmann::json pose_fields(const SimRobot& r, const BallState& ball) {
+  const Body& b = r.body();
+  const HeadState h = r.head();
+  return {{"x", r6(b.pose.x())},
+          {"y", r6(b.pose.y())},
+          {"theta", r6(b.pose.z())},
+          {"head_yaw", r6(h.yaw)},
+          {"head_pitch", r6(h.pitch)},
+          {"ball_x", r6(ball.pos.x())},
+          {"ball_y", r6(ball.pos.y())},
+          {"ball_vx", r6(ball.vel.x())},
+          {"ball_vy", r6(ball.vel.y())},
+          {"fallen", b.fallen}};
+}
 }  // namespace
 
 Simulator::Simulator(const SimSetup& setup, std::uint64_t seed) : setup_(setup), world_(setup.field) {
   Body me;
   me.team = Team::Red;
   const std::size_t id = world_.add_body(me);
-  robot_ = std::make_unique<SimRobot>(setup_.robot, setup_.sim, world_, id, seed);
+  robots_.push_back(std::make_unique<SimRobot>(setup_.robot, setup_.sim, world_, id, seed));
+}
+
+std::size_t Simulator::add_player(const Eigen::Vector3d& pose, Team team, std::uint64_t seed) {
+  Body b;
+  b.team = team;
+  b.pushable = true;
+  world_.bodies()[robot().body_index()].pushable = true;  // robot 0 plays among others now
+  const std::size_t id = world_.add_body(b);
+  robots_.push_back(std::make_unique<SimRobot>(setup_.robot, setup_.sim, world_, id, seed));
+  robots_.back()->set_pose(pose);
+  return robots_.size() - 1;
+}
+
+void Simulator::set_robot_log(std::size_t i, EventLog* log) {
+  robot_logs_.resize(robots_.size(), nullptr);
+  robot_logs_.at(i) = log;
+  if (log) log->set_clock([this] { return world_.time(); });
 }
 
 Result<std::unique_ptr<Simulator>> Simulator::from_scenario(const Scenario& sc) {
@@ -33,8 +74,24 @@ Result<std::unique_ptr<Simulator>> Simulator::from_scenario(const Scenario& sc) 
   auto sim = std::make_unique<Simulator>(*setup.value, sc.seed);
   if (cameras)
     for (const CameraId id : {CameraId::Top, CameraId::Bottom}) sim->robot().set_camera_settings(id, (*cameras)[id]);
-  sim->robot().set_pose(sc.robot_pose);
-  sim->robot().set_head_angles(sc.head_yaw, sc.head_pitch);
+  if (sc.robots.empty()) {
+    sim->robot().set_pose(sc.robot_pose);
+    sim->robot().set_head_angles(sc.head_yaw, sc.head_pitch);
+  }
+  for (std::size_t i = 0; i < sc.robots.size(); ++i) {
+    const ScenarioRobot& r = sc.robots[i];
+    if (i == 0) {
+      sim->world().bodies()[sim->robot().body_index()].team = r.team;
+      sim->robot().set_pose(r.pose);
+    } else {
+      sim->add_player(r.pose, r.team, robot_seed(sc.seed, i));
+    }
+    SimRobot& robot = sim->robot(i);
+    robot.set_name(r.name);
+    robot.set_head_angles(r.head_yaw, r.head_pitch);
+    if (cameras)
+      for (const CameraId id : {CameraId::Top, CameraId::Bottom}) robot.set_camera_settings(id, (*cameras)[id]);
+  }
   sim->world().place_ball(sc.ball, sc.ball_velocity);
   for (const auto& e : sc.events) sim->schedule(e);
   out.value = std::move(sim);
@@ -72,7 +129,7 @@ void Simulator::apply(const ScenarioEvent& e) {
   switch (e.kind) {
     case ScenarioEvent::Kind::Push:
       world_.emit("push", {{"direction", e.fall_front ? "front" : "back"}});
-      robot_->push(e.fall_front ? FallSide::Front : FallSide::Back);
+      robot().push(e.fall_front ? FallSide::Front : FallSide::Back);
       break;
     case ScenarioEvent::Kind::MoveBall:
       world_.place_ball(e.pose.head<2>(), e.velocity);
@@ -96,22 +153,14 @@ void Simulator::set_event_log(EventLog* log) {
 }
 
 void Simulator::sample() {
-  const Body& b = robot_->body();
+  const Body& b = robot().body();
   const BallState& ball = world_.ball();
-  if (log_) {
-    const HeadState h = robot_->head();
-    log_->log_at(world_.time(), "pose",
-                 {{"x", r6(b.pose.x())},
-                  {"y", r6(b.pose.y())},
-                  {"theta", r6(b.pose.z())},
-                  {"head_yaw", r6(h.yaw)},
-                  {"head_pitch", r6(h.pitch)},
-                  {"ball_x", r6(ball.pos.x())},
-                  {"ball_y", r6(ball.pos.y())},
-                  {"ball_vx", r6(ball.vel.x())},
-                  {"ball_vy", r6(ball.vel.y())},
-                  {"fallen", b.fallen}});
-  }
+  if (log_ && robot_logs_.empty()) log_->log_at(world_.time(), "pose", pose_fields(robot(), ball));
+  if (log_ && !robot_logs_.empty())
+    log_->log_at(world_.time(), "ball",
+                 {{"x", r6(ball.pos.x())}, {"y", r6(ball.pos.y())}, {"vx", r6(ball.vel.x())}, {"vy", r6(ball.vel.y())}});
+  for (std::size_t i = 0; i < robot_logs_.size(); ++i)
+    if (robot_logs_[i]) robot_logs_[i]->log_at(world_.time(), "pose", pose_fields(*robots_[i], ball));
   if (replay_) {
     ReplaySample s{world_.time(), b.pose, ball.pos, b.fallen, {}};
     for (std::size_t i = 1; i < world_.bodies().size(); ++i) s.others.push_back(world_.bodies()[i].pose);
@@ -126,13 +175,19 @@ void Simulator::step(double dt) {
   while (left > 1e-12) {
     const double h = std::min(h_max, left);
     while (next_event_ < pending_.size() && pending_[next_event_].t <= world_.time() + 1e-9) apply(pending_[next_event_++]);
-    robot_->step(h);
+    for (auto& r : robots_) r->step(h);
     world_.step(h);
-    robot_->update_camera();
+    for (auto& r : robots_) r->update_camera();
     auto events = world_.take_events();
     if (log_)
       for (const auto& e : events) log_->log_at(e.t, e.type, e.fields);
-    if ((log_ || replay_) && world_.time() + 1e-9 >= next_sample_) {
+    for (std::size_t i = 0; i < robot_logs_.size(); ++i)  // a robot's own events to its own log too
+      if (robot_logs_[i])
+        for (const auto& e : events)
+          if (e.fields.contains("robot") && e.fields["robot"] == robots_[i]->name())
+            robot_logs_[i]->log_at(e.t, e.type, e.fields);
+    const bool logging = log_ || replay_ || !robot_logs_.empty();
+    if (logging && world_.time() + 1e-9 >= next_sample_) {
       sample();
       next_sample_ += setup_.sim.pose_sample_period;
     }

@@ -1,4 +1,5 @@
-// The embedded simulator: one World, our SimRobot (body 0), scenario events, and logging.
+// The embedded simulator: one World, our SimRobot (body 0) and perhaps other playing robots
+// (a scenario's `robots:`), scenario events, and logging.
 // The caller drives time with step(dt); the physics runs in sub-steps of sim.physics_dt.
 #pragma once
 
@@ -26,7 +27,12 @@ class Simulator {
 
   World& world() { return world_; }
   const World& world() const { return world_; }
-  SimRobot& robot() { return *robot_; }
+  SimRobot& robot() { return *robots_.front(); }
+  // Every playing robot, robot 0 first; each has its own body, seed stream and cameras.
+  SimRobot& robot(std::size_t i) { return *robots_.at(i); }
+  std::size_t robot_count() const { return robots_.size(); }
+  // Another playing robot (index returned); it and the others push each other.
+  std::size_t add_player(const Eigen::Vector3d& pose, Team team, std::uint64_t seed);
   const SimSetup& setup() const { return setup_; }
   double time() const { return world_.time(); }
   // Off until given rules; it looks at the ball at the start of every step().
@@ -43,13 +49,17 @@ class Simulator {
   // sim.pose_sample_period; the replay gets the same samples.
   void set_event_log(EventLog* log);
   void set_replay(Replay* replay) { replay_ = replay; }
+  // Robot i's own log (not owned; null to stop): its pose samples and the events it caused.
+  // While any robot has one, the main log samples only the ball.
+  void set_robot_log(std::size_t i, EventLog* log);
 
  private:
   void sample();
 
   SimSetup setup_;
   World world_;
-  std::unique_ptr<SimRobot> robot_;
+  std::vector<std::unique_ptr<SimRobot>> robots_;
+  std::vector<EventLog*> robot_logs_;  // per robot, or empty
   Referee referee_;
   std::vector<ScenarioEvent> pending_;  // sorted by time
   std::size_t next_event_ = 0;

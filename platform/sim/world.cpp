@@ -10,6 +10,7 @@ World::World(const FieldConfig& field) : geom_(field) {}
 void World::place_ball(const Eigen::Vector2d& pos, const Eigen::Vector2d& vel) {
   ball_ = BallState{pos, vel, false, geom_.ball_out_of_field(pos)};
   goal_latched_ = false;
+  last_touch_ = -1;
 }
 
 std::size_t World::add_body(const Body& b) {
@@ -27,16 +28,17 @@ std::vector<WorldEvent> World::take_events() {
   return out;
 }
 
-void World::collide_circle(const Eigen::Vector2d& c, double radius, const Eigen::Vector2d& surface_vel,
+bool World::collide_circle(const Eigen::Vector2d& c, double radius, const Eigen::Vector2d& surface_vel,
                            double restitution) {
   const double r = field().ball_radius();
   const Eigen::Vector2d d = ball_.pos - c;
   const double dist = d.norm();
-  if (dist >= radius + r) return;
+  if (dist >= radius + r) return false;
   const Eigen::Vector2d n = dist > 1e-9 ? Eigen::Vector2d(d / dist) : Eigen::Vector2d(1, 0);
   ball_.pos = c + n * (radius + r);
   const double vn = (ball_.vel - surface_vel).dot(n);
   if (vn < 0) ball_.vel -= (1 + restitution) * vn * n;
+  return true;
 }
 
 void World::collide_segment(const Segment& s, double restitution) {
@@ -59,7 +61,9 @@ void World::step(double h) {
     for (const GoalShape& g : geom_.goals)
       for (const Post& p : g.posts) collide_circle(p.centre, p.radius, Eigen::Vector2d::Zero(), f.restitution_post);
     for (const Segment& s : geom_.nets) collide_segment(s, f.restitution_goal_net);
-    for (const Body& b : bodies_) collide_circle(b.pose.head<2>(), b.radius, b.vel.head<2>(), f.restitution_robot);
+    for (std::size_t i = 0; i < bodies_.size(); ++i)
+      if (collide_circle(bodies_[i].pose.head<2>(), bodies_[i].radius, bodies_[i].vel.head<2>(), f.restitution_robot))
+        last_touch_ = static_cast<int>(i);
     if (!geom_.on_carpet(ball_.pos, f.ball_radius())) {
       // The carpet's edge (boards) stops the ball: it is out of play until someone places it.
       const double mx = f.half_length() + f.border - f.ball_radius(), my = f.half_width() + f.border - f.ball_radius();
@@ -77,7 +81,7 @@ void World::check_goals_and_out() {
   for (const GoalShape& g : geom_.goals) {
     if (!goal_latched_ && geom_.ball_in_goal(g, ball_.pos)) {
       goal_latched_ = true;  // one goal per event: re-armed when the ball is back in play
-      goals_.push_back(GoalEvent{time_, g.colour, g.side});
+      goals_.push_back(GoalEvent{time_, g.colour, g.side, last_touch_});
       emit("goal", {{"goal", g.colour == GoalColour::Yellow ? "yellow" : "sky_blue"}, {"side", g.side}});
     }
   }
@@ -90,20 +94,35 @@ void World::check_goals_and_out() {
 double World::resolve_body_contacts(std::size_t i) {
   Body& me = bodies_[i];
   double worst = 0.0;
-  auto push_out = [&](const Eigen::Vector2d& c, double radius, const Eigen::Vector2d& other_vel) {
+  // `other`: a playing robot that gives way; it and `me` each move half the overlap apart, and it
+  // is told how hard it was pushed (its robot decides whether that made it fall).
+  auto push_out = [&](const Eigen::Vector2d& c, double radius, const Eigen::Vector2d& other_vel, Body* other) {
     const Eigen::Vector2d d = me.pose.head<2>() - c;
     const double dist = d.norm();
     if (dist >= radius + me.radius) return;
     const Eigen::Vector2d n = dist > 1e-9 ? Eigen::Vector2d(d / dist) : Eigen::Vector2d(1, 0);
-    me.pose.head<2>() = c + n * (radius + me.radius);
     const double approach = -(me.vel.head<2>() - other_vel).dot(n);
+    if (other) {
+      const double half = 0.5 * (radius + me.radius - dist);
+      me.pose.head<2>() += n * half;
+      other->pose.head<2>() -= n * half;
+      if (approach > other->pushed_speed) {
+        other->pushed_speed = approach;
+        other->pushed_dir = -n;
+      }
+    } else {
+      me.pose.head<2>() = c + n * (radius + me.radius);
+    }
     worst = std::max(worst, approach);
     if (approach > 0) me.vel.head<2>() += approach * n;  // no velocity into the obstacle
   };
-  for (std::size_t j = 0; j < bodies_.size(); ++j)
-    if (j != i) push_out(bodies_[j].pose.head<2>(), bodies_[j].radius, bodies_[j].vel.head<2>());
+  for (std::size_t j = 0; j < bodies_.size(); ++j) {
+    if (j == i) continue;
+    Body* other = me.pushable && bodies_[j].pushable ? &bodies_[j] : nullptr;
+    push_out(bodies_[j].pose.head<2>(), bodies_[j].radius, bodies_[j].vel.head<2>(), other);
+  }
   for (const GoalShape& g : geom_.goals)
-    for (const Post& p : g.posts) push_out(p.centre, p.radius, Eigen::Vector2d::Zero());
+    for (const Post& p : g.posts) push_out(p.centre, p.radius, Eigen::Vector2d::Zero(), nullptr);
   return worst;
 }
 

@@ -30,12 +30,18 @@ struct Body {
   double depth = 0.2;
   Team team = Team::Red;
   bool fallen = false;
+  // A playing robot among others: another robot walking into it moves it (an add_robot body is
+  // an obstacle that stays put). The fastest push since its robot last looked, and where to.
+  bool pushable = false;
+  double pushed_speed = 0.0;
+  Eigen::Vector2d pushed_dir = Eigen::Vector2d::Zero();
 };
 
 struct GoalEvent {
   double t = 0.0;
   GoalColour goal = GoalColour::Yellow;  // the goal the ball went into
   int side = 1;                          // +1: the plus_x goal
+  int by = -1;                           // the body that touched the ball last, -1: none since placed
 };
 
 struct WorldEvent {
@@ -60,6 +66,8 @@ class World {
   std::vector<Body>& bodies() { return bodies_; }
   const std::vector<Body>& bodies() const { return bodies_; }
   std::size_t add_body(const Body& b);
+  // A robot's foot touched the ball (kicks); bodies the ball bounces off count too.
+  void touch_ball(std::size_t body) { last_touch_ = static_cast<int>(body); }
 
   const std::vector<GoalEvent>& goals() const { return goals_; }
 
@@ -75,7 +83,8 @@ class World {
   std::vector<WorldEvent> take_events();
 
  private:
-  void collide_circle(const Eigen::Vector2d& c, double radius, const Eigen::Vector2d& surface_vel, double restitution);
+  // True if the ball touched the circle.
+  bool collide_circle(const Eigen::Vector2d& c, double radius, const Eigen::Vector2d& surface_vel, double restitution);
   void collide_segment(const Segment& s, double restitution);
   void check_goals_and_out();
 
@@ -85,6 +94,7 @@ class World {
   std::vector<GoalEvent> goals_;
   std::vector<WorldEvent> events_;
   bool goal_latched_ = false;
+  int last_touch_ = -1;
   double time_ = 0.0;
 };
 
