@@ -3,6 +3,8 @@
 // wall second; the target is at least 10x real time (issue 19).
 #include <benchmark/benchmark.h>
 
+#include <ctime>
+
 #include "tools/runner/match_run.hpp"
 
 namespace {
@@ -23,8 +25,17 @@ ball: {x: 0.2, y: 0.1}
   return *s.value;
 }
 
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+// realtime_factor: simulated seconds per wall second; cpu_realtime_factor: per CPU second (what
+// it would be on a core of its own, on a machine shared with other work).
 void BM_MatchRealtimeFactor(benchmark::State& state) {
   const platform::Scenario sc = four_robots();
+  const double cpu0 = cpu_seconds();
   for (auto _ : state) {
     const tools::MatchRunResult r = tools::run_match(sc, tools::MatchRunOptions{});
     if (!r.ran) state.SkipWithError(to_text(r.diagnostics).c_str());
@@ -32,6 +43,7 @@ void BM_MatchRealtimeFactor(benchmark::State& state) {
   }
   state.counters["realtime_factor"] =
       benchmark::Counter(sc.duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["cpu_realtime_factor"] = sc.duration * static_cast<double>(state.iterations()) / (cpu_seconds() - cpu0);
 }
 BENCHMARK(BM_MatchRealtimeFactor)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 

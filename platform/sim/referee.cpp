@@ -17,7 +17,12 @@ void Referee::officiate(World& world) {
   if (rules_.throw_in && ball.out && ball.vel.norm() < 0.01) {
     const FieldConfig& f = world.field();
     const double in_x = f.half_length() - 0.3;
-    const double x = std::clamp(std::clamp(ball.pos.x(), -in_x, in_x) - 1.0, -in_x, in_x);
+    // Towards the own goal of the team that kicked it out: our robot's (-x) unless a playing
+    // robot of the blue team, which attacks -x, touched it last (an obstacle does not count).
+    const int by = world.last_touch();
+    const bool blue = by >= 0 && world.bodies()[static_cast<std::size_t>(by)].pushable &&
+                      world.bodies()[static_cast<std::size_t>(by)].team == Team::Blue;
+    const double x = std::clamp(std::clamp(ball.pos.x(), -in_x, in_x) + (blue ? 1.0 : -1.0), -in_x, in_x);
     const double y = std::clamp(ball.pos.y(), -f.half_width() + 0.3, f.half_width() - 0.3);
     world.place_ball({x, y}, {0, 0});
     throw_ins_++;

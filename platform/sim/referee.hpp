@@ -1,7 +1,8 @@
 // The simulator's referee: what the person refereeing a match does to the ball, so that a long
 // run goes on playing. After a goal the ball goes back on the centre spot (a kick-off, without
 // placing the robots); a ball that went out is put back in once it has stopped, 0.3 m inside the
-// line it crossed and 1 m towards the kicking team's own goal (a simplified SPL 2009 throw-in).
+// line it crossed and 1 m towards the kicking team's own goal (a simplified SPL 2009 throw-in;
+// among several robots the kicking team is the last playing robot's to touch it).
 // Each rule is switched on by whoever runs the simulator; a bare Simulator has no referee, so the
 // physics tests see the ball where it went.
 #pragma once

@@ -68,6 +68,7 @@ class World {
   std::size_t add_body(const Body& b);
   // A robot's foot touched the ball (kicks); bodies the ball bounces off count too.
   void touch_ball(std::size_t body) { last_touch_ = static_cast<int>(body); }
+  int last_touch() const { return last_touch_; }  // -1: none since the ball was placed
 
   const std::vector<GoalEvent>& goals() const { return goals_; }
 

@@ -101,5 +101,19 @@ TEST(MultiRobot, APassiveRobotStaysPut) {
   EXPECT_LT(sim->robot().body().pose.x(), -0.15);
 }
 
+TEST(MultiRobot, AThrowInGoesTowardsTheOwnGoalOfTheTeamThatPutTheBallOut) {
+  auto sim = facing_pair();
+  sim->referee().set_rules({false, true});
+  const double out_y = sim->world().field().half_width() + 0.2;
+  auto throw_in_x = [&](std::size_t robot) {
+    sim->world().place_ball(Eigen::Vector2d(0.5, out_y), Eigen::Vector2d::Zero());
+    sim->world().touch_ball(sim->robot(robot).body_index());
+    sim->referee().officiate(sim->world());
+    return sim->world().ball().pos.x();
+  };
+  EXPECT_DOUBLE_EQ(throw_in_x(0), -0.5);  // red defends -x
+  EXPECT_DOUBLE_EQ(throw_in_x(1), 1.5);   // blue defends +x
+}
+
 }  // namespace
 }  // namespace activa::platform::testing

@@ -60,6 +60,32 @@ TEST(MatchRun, EachRobotHasItsOwnEngineLogAndStatistics) {
   EXPECT_NE(format_match_summary(r).find("--- robot blue-b (blue forward, root Player)"), std::string::npos);
 }
 
+TEST(MatchRun, EachRobotHasItsOwnManagerUnlessOff) {
+  test::TempDir dir;
+  auto sc = platform::parse_scenario(R"(duration: 0.5
+robots:
+  - {name: a, team: red, root: Player}
+  - {name: b, team: blue, root: Player}
+  - {name: c, team: blue, root: Player, manager: off}
+)",
+                                     dir.file("s.yaml"));
+  ASSERT_TRUE(sc.ok()) << sc.message();
+  MatchRunOptions o;
+  manager::ManagerOptions m;
+  m.listen.port = 0;  // any free port, for each
+  o.manager = m;
+  std::vector<std::pair<std::string, std::string>> told;
+  o.on_manager = [&told](const std::string& robot, const manager::ManagerSession& s, const std::string&) {
+    told.emplace_back(robot, s.url());
+  };
+  const MatchRunResult r = run_match(*sc.value, o);
+  ASSERT_TRUE(r.ran) << to_text(r.diagnostics);
+  ASSERT_EQ(told.size(), 2u);
+  EXPECT_EQ(told[0].first, "a");
+  EXPECT_EQ(told[1].first, "b");
+  EXPECT_NE(told[0].second, told[1].second);
+}
+
 TEST(MatchRun, EachTeamAttacksItsOwnGoal) {
   EngineHost host;
   ASSERT_FALSE(has_errors(host.load_behaviors({default_behaviors_dir()})));

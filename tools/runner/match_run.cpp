@@ -63,7 +63,7 @@ std::optional<manager::ManagerOptions> manager_for(const MatchRunOptions& opt, c
     }
     m.listen = *at;
   } else if (m.listen.port != 0) {
-    m.listen.port = static_cast<std::uint16_t>(m.listen.port + index);
+    m.listen.port += static_cast<int>(index);
   }
   if (m.listen.off) return std::nullopt;
   if (!m.calibration_dir.empty()) m.calibration_dir += "/robot-" + spec.name;
@@ -210,7 +210,10 @@ MatchRunResult run_match(const platform::Scenario& sc, const MatchRunOptions& op
         slot.host.start(*slot.root, seconds_to_nanos(s.time()));
         if (auto m = manager_for(opt, *slot.spec, slot.index, out.diagnostics)) {
           std::string error, note;
-          if (auto* session = slot.host.serve_manager(*m, &s, "sim", error, note)) {
+          // The simulator's controls (its page, placing the robot, pacing) act on robot 0, so only
+          // robot 0's Manager has them; every Manager has its own robot's engine and cameras.
+          platform::sim::Simulator* controls = slot.index == 0 ? &s : nullptr;
+          if (auto* session = slot.host.serve_manager(*m, controls, "sim", error, note)) {
             if (opt.on_manager) opt.on_manager(slot.spec->name, *session, note);
           } else {
             std::fprintf(stderr, "robot %s: %s\n", slot.spec->name.c_str(), error.c_str());
@@ -224,7 +227,7 @@ MatchRunResult run_match(const platform::Scenario& sc, const MatchRunOptions& op
     for (auto& sp : slots) sp->host.cycle(seconds_to_nanos(s.time()));
     for (auto& sp : slots)
       if (auto* mgr = sp->host.manager()) {
-        mgr->pace();  // the first Manager keeps the pace
+        mgr->pace();  // robot 0's Manager keeps the pace (the others have no simulator controls)
         break;
       }
   });
