@@ -36,7 +36,8 @@ struct Field : Component {
                                                                               : platform::default_field_config_path());
     if (!f) throw std::runtime_error(f.message());
     const platform::FieldConfig& c = *f.value;
-    const bool blue_plus_x = c.plus_x_goal == platform::GoalColour::SkyBlue;
+    // In the robot's own frame, as Perception's: a robot attacking -x sees the field turned round.
+    const bool blue_plus_x = (c.plus_x_goal == platform::GoalColour::SkyBlue) != (settings && settings->attacks_minus_x);
     length.set(c.length);
     width.set(c.width);
     goal_width.set(c.goal_width);

@@ -15,6 +15,7 @@
 #include "tools/runner/engine_host.hpp"
 #include "tools/runner/run_log.hpp"
 #include "tools/runner/summary.hpp"
+#include "tools/runner/team_network.hpp"
 
 namespace activa::tools {
 namespace {
@@ -72,14 +73,21 @@ std::optional<manager::ManagerOptions> manager_for(const MatchRunOptions& opt, c
 
 }  // namespace
 
-void tell_attacked_goal(Engine& engine, const platform::FieldConfig& field, Team team) {
-  Component* player = engine.find("Player");
-  const int i = player ? player->input_index("goal") : -1;
+namespace {
+void set_goal_param(Engine& engine, const char* component, const char* param, platform::GoalColour c) {
+  Component* k = engine.find(component);
+  const int i = k ? k->input_index(param) : -1;
   if (i < 0) return;
-  const platform::GoalColour c = platform::attacked_side(team) > 0 ? field.plus_x_goal : field.minus_x_goal;
-  const int choice = player->inputs()[static_cast<std::size_t>(i)].choice_index(
-      c == platform::GoalColour::SkyBlue ? "blue" : "yellow");
-  if (choice >= 0) player->set_input(i, choice);
+  const int choice =
+      k->inputs()[static_cast<std::size_t>(i)].choice_index(c == platform::GoalColour::SkyBlue ? "blue" : "yellow");
+  if (choice >= 0) k->set_input(i, choice);
+}
+}  // namespace
+
+void tell_attacked_goal(Engine& engine, const platform::FieldConfig& field, Team team) {
+  const bool plus_x = platform::attacked_side(team) > 0;
+  set_goal_param(engine, "Player", "goal", plus_x ? field.plus_x_goal : field.minus_x_goal);
+  set_goal_param(engine, "Keeper", "own_goal", plus_x ? field.minus_x_goal : field.plus_x_goal);
 }
 
 int MatchRunResult::score(Team t) const {
@@ -102,6 +110,16 @@ MatchGoal attribute_goal(const platform::sim::GoalEvent& g, const std::vector<st
 
 MatchRunResult run_match(const platform::Scenario& sc, const MatchRunOptions& opt) {
   MatchRunResult out;
+  // Before the slots: their engines hold the links until the end.
+  TeamNetwork team_net;
+  {
+    std::vector<Team> teams;
+    for (const auto& r : sc.robots) teams.push_back(r.team);
+    if (const std::string err = team_net.open(teams); !err.empty()) {
+      out.diagnostics.push_back(error_at({sc.file, 0, 0}, err));
+      return out;
+    }
+  }
   std::vector<std::unique_ptr<RobotSlot>> slots;
   for (std::size_t i = 0; i < sc.robots.size(); ++i) {
     auto s = std::make_unique<RobotSlot>();
@@ -123,6 +141,7 @@ MatchRunResult run_match(const platform::Scenario& sc, const MatchRunOptions& op
     if (!opt.motions.empty()) s->host.engine().provide(&s->motions.emplace(opt.motions));
     s->perception.attacks_minus_x = platform::attacked_side(s->spec->team) < 0;
     s->host.engine().provide(&s->perception);
+    s->host.engine().provide<gamecontroller::TeamLink>(&team_net.link(i));
     s->pose_check.emplace(s->host.engine());
     if (opt.watch) s->host.watch_behaviors([](const Diagnostics& dd, bool later) { print_reload(dd, later); });
     if (!opt.out.empty()) {
@@ -225,6 +244,7 @@ MatchRunResult run_match(const platform::Scenario& sc, const MatchRunOptions& op
       if (auto* mgr = sp->host.manager())
         while (!mgr->may_step()) mgr->idle();  // any robot's Manager pauses the whole world
     for (auto& sp : slots) sp->host.cycle(seconds_to_nanos(s.time()));
+    team_net.after_cycle(s.time());
     for (auto& sp : slots)
       if (auto* mgr = sp->host.manager()) {
         mgr->pace();  // robot 0's Manager keeps the pace (the others have no simulator controls)
@@ -242,7 +262,8 @@ MatchRunResult run_match(const platform::Scenario& sc, const MatchRunOptions& op
     s.r.ran = ran.ok();
     if (ran.ok()) s.r.sim_time = ran.value->sim_time;
     if (s.event_log) s.event_log->flush();
-    out.robots.push_back({s.spec->name, s.spec->team, s.spec->role, s.spec->root, std::move(s.r), s.own_goals_by_me});
+    out.robots.push_back({s.spec->name, s.spec->team, s.spec->role, s.spec->root, std::move(s.r), s.own_goals_by_me,
+                          team_net.summary(s.index)});
   }
   if (!ran.ok()) {
     out.diagnostics.insert(out.diagnostics.end(), ran.diagnostics.begin(), ran.diagnostics.end());
@@ -269,6 +290,7 @@ std::string format_match_summary(const MatchRunResult& r) {
                   team_name(rb.team), rb.role.c_str(), rb.root.c_str(), rb.own_goals_by_me);
     s += buf;
     s += format_summary(rb.run);
+    s += rb.team_messages;
   }
   return s;
 }

@@ -44,6 +44,7 @@ struct MatchRobotResult {
   std::string role, root;
   SimRunResult run;  // goals: the team's, own ones marked (by this robot or a team mate)
   int own_goals_by_me = 0;
+  std::string team_messages;  // the summary's line: sent, read, dropped (team_network.hpp)
 };
 
 struct MatchRunResult {
@@ -62,7 +63,8 @@ MatchGoal attribute_goal(const platform::sim::GoalEvent& g, const std::vector<st
                          const std::vector<platform::sim::Team>& teams);
 
 // A robot's behaviours learn the goal they attack: Player's `goal` param (the net to score in) is
-// set to its colour, as a parent's modulation would be (a reload keeps it). Nothing without one.
+// set to its colour and Keeper's `own_goal` (the one it defends) to the other's, as a parent's
+// modulation would be (a reload keeps them). Nothing for a component a robot does not have.
 void tell_attacked_goal(Engine& engine, const platform::FieldConfig& field, platform::sim::Team team);
 
 std::string format_match_summary(const MatchRunResult& r);
