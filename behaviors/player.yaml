@@ -1,6 +1,10 @@
 # yaml-language-server: $schema=../schemas/behavior.schema.json
 # Player (paper 5.7): the forward. Find the ball, walk to it, look for the net, kick towards it;
-# get up when fallen.
+# get up when fallen. Where SearchNet's scan saw a goal's posts it also says where the robot
+# stands; then the kick is aimed between the posts as seen from the ball (not at the net's
+# centre as seen from the robot), and a ball near the goal line outside the posts, where that
+# gap is too narrow to hit, is walked through towards the front of the goal instead. Without a
+# pose from this scan, the net's bearing decides as before.
 component: Player
 rate_hz: 10
 params:
@@ -9,11 +13,21 @@ params:
   front_kick_deg: {type: number, default: 15, min: 0, max: 90, doc: "net within this bearing: front kick"}
   orbit_up_to_deg: {type: number, default: 110, min: 0, max: 180, doc: "net further off than front_kick_deg but within this: walk round the ball to face it"}
   lost_after_s: {type: number, default: 1.0, min: 0.1, max: 10}
+  goal_x: {type: number, default: 3.0, min: 1, max: 10, doc: "m, field frame: the goal line we attack (platform/config/field_spl2009.yaml)"}
+  aim_half_width_m: {type: number, default: 0.45, min: 0.05, max: 2, doc: "aim this far either side of the goal's centre (posts at 0.7 + 0.05)"}
+  aim_margin_deg: {type: number, default: 6, min: 0, max: 45, doc: "a front kick this far inside the gap's edges, as seen from the ball"}
+  front_reach_m: {type: number, default: 3.2, min: 0.5, max: 10, doc: "a front kick reaches the goal from this far"}
+  diagonal_reach_m: {type: number, default: 1.2, min: 0, max: 5, doc: "a diagonal kick (45 deg, +-15) from this far, inside the gap by 15 deg"}
+  dribble_below_deg: {type: number, default: 8, min: 0, max: 90, doc: "a gap narrower than this, near the goal: walk the ball out in front of it"}
+  dribble_to_m: {type: number, default: 0.8, min: 0.2, max: 3, doc: "towards the point this far before the goal's centre"}
 vars:
   chosen: {type: enum, values: [kick_front_left, kick_front_right, kick_diagonal_left, kick_diagonal_right, kick_lateral_left, kick_lateral_right], default: kick_front_right, doc: "the kick chosen on leaving SeekNet"}
   last_bearing: {type: number, default: 1, doc: "deg: where the ball was last seen on the ground, left positive"}
+  last_distance: {type: number, default: 9, doc: "m: how far the ball was last seen (far at the start and after a kick)"}
   orbit_pan: {type: number, default: 0, doc: "deg: the net's bearing when the orbit began"}
   orbits: {type: number, default: 0, doc: "orbits since the last approach"}
+  plan: {type: enum, values: [bearing, far, shoot, orbit, dribble], default: bearing, doc: "what the robot's pose said on leaving SeekNet (bearing: there was none)"}
+  dribble_s: {type: number, default: 0, doc: "s: how long to walk the ball"}
 lua: |
   -- Where the ball must lie for each kick (robot frame, m; motions/README.md), to align to.
   local spot = {
@@ -21,18 +35,10 @@ lua: |
     kick_diagonal_left = {0.13, 0.13}, kick_diagonal_right = {0.13, -0.13},
     kick_lateral_left = {0.12, 0.10}, kick_lateral_right = {0.12, -0.10},
   }
-  -- Kick choice from where the net is (paper Fig. 31): ahead -> front, at an angle -> diagonal,
-  -- to the side -> lateral, with the leg on the net's side. Net not found: kick away from our
-  -- own goal if it was seen, else sideways, and look again from the new position.
-  function kick()
-    local pan
-    if SearchNet.net_found then
-      pan = SearchNet.net_pan_deg
-    elseif SearchNet.own_goal_seen then
-      pan = SearchNet.own_goal_pan_deg > 0 and -90 or 90
-    else
-      pan = 90
-    end
+  local function wrap(d) return (d + 180) % 360 - 180 end
+  -- Kick choice for a direction (deg, robot frame, left positive; paper Fig. 31): ahead -> front,
+  -- at an angle -> diagonal, to the side -> lateral, with the leg on that side.
+  local function kick_towards(pan)
     local a = math.abs(pan)
     if a < params.front_kick_deg + 10 then
       return Perception.ball_ground_y >= 0 and 'kick_front_left' or 'kick_front_right'
@@ -41,11 +47,92 @@ lua: |
     if a < 65 then return 'kick_diagonal_' .. side end
     return 'kick_lateral_' .. side
   end
-  -- The net off to the side but not behind: walk round the ball towards it (twice at most
-  -- between two approaches).
+  -- The goal as the gap between two directions (robot frame, deg): lo on its right, width to
+  -- the left, aim_half_width_m either side of its centre. Where the robot stands (SearchNet's
+  -- pose) puts the ball on the field, and the gap is seen from the ball; without a pose, the
+  -- net's two sides seen in the scan give it from where the robot stands (no x, y then).
+  local goal_half_width = 0.8  -- m: to a post's outer side, which the net's side in the image is
+  local function gap()
+    if SearchNet.pose_valid then
+      local th = math.rad(SearchNet.pose_theta_deg)
+      local bx, by = Perception.ball_ground_x, Perception.ball_ground_y
+      local x = SearchNet.pose_x + math.cos(th) * bx - math.sin(th) * by
+      local y = SearchNet.pose_y + math.sin(th) * bx + math.cos(th) * by
+      local dx, w = math.max(params.goal_x - x, 0.05), params.aim_half_width_m
+      local right, left = math.deg(math.atan(-w - y, dx)), math.deg(math.atan(w - y, dx))
+      return {x = x, y = y, dist = math.sqrt(dx * dx + y * y), lo = wrap(right - SearchNet.pose_theta_deg), width = left - right}
+    end
+    if SearchNet.gap_valid then
+      local width = wrap(SearchNet.gap_left_deg - SearchNet.gap_right_deg)
+      if width <= 0 then return nil end
+      local aim = width * params.aim_half_width_m / goal_half_width
+      return {dist = goal_half_width / math.tan(math.rad(width / 2)), lo = wrap(SearchNet.gap_right_deg + (width - aim) / 2), width = aim}
+    end
+    return nil
+  end
+  local function inside(g, d, margin)
+    local off = wrap(d - g.lo)
+    return off >= margin and off <= g.width - margin
+  end
+  -- The plan and its direction: far -> towards the gap's centre; shoot -> kick along the
+  -- direction; orbit -> turn the robot's front to it (the nearest inside the gap); dribble (by
+  -- the pose only) -> face the point in front of the goal and walk the ball there. bearing: the
+  -- scan saw neither a pose nor the net's two sides.
+  function decide()
+    local g = Perception.ball_ground_valid and gap()
+    if not g then return 'bearing', 0 end
+    if g.dist > params.front_reach_m then return 'far', wrap(g.lo + g.width / 2) end
+    if g.x and g.width < params.dribble_below_deg then
+      local tx = params.goal_x - params.dribble_to_m
+      return 'dribble', wrap(math.deg(math.atan(-g.y, tx - g.x)) - SearchNet.pose_theta_deg)
+    end
+    local m = math.min(g.width / 2, params.aim_margin_deg)
+    if inside(g, 0, m) then return 'shoot', 0 end
+    if g.dist < params.diagonal_reach_m then
+      for _, d in ipairs({45, -45}) do
+        if inside(g, d, 15) then return 'shoot', d end
+      end
+    end
+    return 'orbit', wrap(g.lo + math.max(m, math.min(g.width - m, wrap(0 - g.lo))))
+  end
+  function plan_mode() return (decide()) end
+  -- The net's bearing when the robot does not know where it stands.
+  function net_bearing()
+    if SearchNet.net_found then return SearchNet.net_pan_deg end
+    -- Net not found: kick away from our own goal if it was seen, else sideways, and look again
+    -- from the new position.
+    if SearchNet.own_goal_seen then return SearchNet.own_goal_pan_deg > 0 and -90 or 90 end
+    return 90
+  end
+  function kick()
+    local mode, d = decide()
+    return kick_towards(mode == 'bearing' and net_bearing() or d)
+  end
+  -- Where to walk round the ball to (twice at most between two approaches): by the plan, or
+  -- by the net's bearing when it is off to the side but not behind.
+  function orbit_deg()
+    local mode, d = decide()
+    if mode == 'bearing' then return SearchNet.net_pan_deg end
+    return d
+  end
   function should_orbit()
-    local a = math.abs(SearchNet.net_pan_deg)
-    return SearchNet.net_found and a > params.front_kick_deg and a < params.orbit_up_to_deg and orbits < 2
+    if orbits >= 2 then return false end
+    local mode, d = decide()
+    if mode == 'bearing' then
+      d = SearchNet.net_pan_deg
+      if not SearchNet.net_found then return false end
+    end
+    local a = math.abs(d)
+    if mode == 'orbit' then return true end
+    if mode == 'shoot' then return false end
+    return a > params.front_kick_deg and (mode == 'dribble' or a < params.orbit_up_to_deg)
+  end
+  function should_dribble() return plan_mode() == 'dribble' end
+  -- Long enough to walk the ball most of the way to the point in front of the goal.
+  function dribble_time()
+    local g = gap()
+    local tx = params.goal_x - params.dribble_to_m
+    return math.min(12, math.sqrt((tx - g.x) ^ 2 + g.y ^ 2) / 0.1)
   end
   function ball_placed() return Perception.ball_visible and Perception.ball_ground_valid end
   function align(axis)
@@ -67,10 +154,10 @@ states:
     activate:
       Inertial: {}
       Perception: {stimulus: ball}
-      SearchBall: {turn: "last_bearing >= 0 and 1 or -1"}
+      SearchBall: {turn: "last_bearing >= 0 and 1 or -1", first: "last_distance > 1 and 'far' or 'near'"}
     transitions:
       - {to: Approach, when: "Perception.ball_visible", for: 0.1}
-      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}]}
+      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}, {set: last_distance, to: "Perception.ball_distance"}]}
   Approach:
     activate:
       Inertial: {}
@@ -80,17 +167,20 @@ states:
     transitions:
       - {to: LookForBall, when: "Perception.ball_age > params.lost_after_s"}
       - {to: SeekNet, when: "ball_placed() and Perception.ball_distance < params.kick_distance_m"}
-      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}]}
+      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}, {set: last_distance, to: "Perception.ball_distance"}]}
   SeekNet:
     activate:
       Inertial: {}
       SearchNet: {goal: "params.goal"}
     transitions:
       - {to: Orbit, when: "SearchNet.complete and Perception.ball_visible and should_orbit()",
-         do: [{set: orbit_pan, to: "SearchNet.net_pan_deg"}]}
-      - {to: Kick, when: "SearchNet.complete and Perception.ball_visible", do: [{set: chosen, to: "kick()"}]}
+         do: [{set: orbit_pan, to: "orbit_deg()"}, {set: plan, to: "plan_mode()"}]}
+      - {to: Dribble, when: "SearchNet.complete and Perception.ball_visible and should_dribble()",
+         do: [{set: dribble_s, to: "dribble_time()"}, {set: plan, to: "plan_mode()"}]}
+      - {to: Kick, when: "SearchNet.complete and Perception.ball_visible",
+         do: [{set: chosen, to: "kick()"}, {set: plan, to: "plan_mode()"}]}
       - {to: LookForBall, when: "SearchNet.complete and state_time > 1.5 and not Perception.ball_visible"}
-      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}]}
+      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}, {set: last_distance, to: "Perception.ball_distance"}]}
   Orbit:
     # Round the ball by the net's bearing (the turn rate is max_sideways / radius), then look again.
     activate:
@@ -102,7 +192,17 @@ states:
     transitions:
       - {to: Approach, when: "Perception.ball_age > params.lost_after_s or (Perception.ball_ground_valid and Perception.ball_distance > 0.5)"}
       - {to: SeekNet, when: "state_time > math.rad(math.abs(orbit_pan)) / 0.2"}
-      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}]}
+      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}, {set: last_distance, to: "Perception.ball_distance"}]}
+  Dribble:
+    # Walk through the ball: the feet push it on, towards the front of the goal; then look again.
+    activate:
+      Inertial: {}
+      Perception: {stimulus: ball}
+      FollowBall: {}
+    transitions:
+      - {to: LookForBall, when: "Perception.ball_age > params.lost_after_s"}
+      - {to: Approach, when: "state_time > dribble_s"}
+      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}, {set: last_distance, to: "Perception.ball_distance"}]}
   Kick:
     activate:
       Inertial: {}
@@ -111,8 +211,8 @@ states:
       FixMove: {movement: "chosen", align_x: "align(1)", align_y: "align(2)"}
     transitions:
       - {to: Approach, when: "FixMove.done and Perception.ball_visible"}
-      - {to: LookForBall, when: "FixMove.done or FixMove.phase == 'failed'"}
-      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}]}
+      - {to: LookForBall, when: "FixMove.done or FixMove.phase == 'failed'", do: [{set: last_distance, to: 9}]}
+      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}, {set: last_distance, to: "Perception.ball_distance"}]}
   Fallen:
     activate:
       Inertial: {}

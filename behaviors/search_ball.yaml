@@ -1,11 +1,13 @@
 # yaml-language-server: $schema=../schemas/behavior.schema.json
-# SearchBall (paper 5.5): scan with the head, bottom camera first, then the top one; after
-# three sweeps, turn while scanning. It does not look at perception: its parent stops it.
+# SearchBall (paper 5.5): scan with the head, bottom camera first, then the top one (the top one
+# first when the ball is likely far: at the start, after a kick); after three sweeps, turn while
+# scanning. It does not look at perception: its parent stops it.
 component: SearchBall
 rate_hz: 10
 params:
   sweep_s: {type: number, default: 3, min: 0.5, max: 20, doc: "seconds for one head sweep (one camera)"}
   turn: {type: number, default: 1, min: -1, max: 1, doc: "turn speed in BodySearch, left positive"}
+  first: {type: enum, values: [near, far], default: near, doc: "far: the top camera's sweep first"}
   turn_camera_s: {type: number, default: 13, min: 1, max: 60, doc: "BodySearch: seconds per camera, about one turn, so each camera sees all around"}
 lua: |
   -- Head pan for a triangle sweep: right to left on even sweeps, back on odd ones.
@@ -16,8 +18,8 @@ lua: |
   end
   -- Three sweeps: the bottom camera at tilt 0 (0.3 to 1.2 m), the top camera at 12 deg (0.8 m to
   -- the horizon), then the bottom camera looking down at the feet (to 0.4 m): no gap.
-  local phases = {{'bottom', 0}, {'top', 12}, {'bottom', 25}}
-  function phase_at(t, period) return phases[math.floor(t / period) % 3 + 1] end
+  local phases = {near = {{'bottom', 0}, {'top', 12}, {'bottom', 25}}, far = {{'top', 12}, {'bottom', 0}, {'bottom', 25}}}
+  function phase_at(t, period) return phases[params.first][math.floor(t / period) % 3 + 1] end
   function camera_at(t, period) return phase_at(t, period)[1] end
   function tilt_at(t, period) return phase_at(t, period)[2] end
   -- While turning: a whole turn with the top camera, then one with the bottom camera; switching

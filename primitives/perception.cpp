@@ -51,9 +51,15 @@ class Perception : public Component {
   BoolOut blue_visible = bool_out("blue_goal_visible");
   NumberOut blue_x = number_out("blue_goal_x");
   NumberOut blue_y = number_out("blue_goal_y");
+  // A goal's sides, when it is wider than the image: a sweep of the head finds each at a pan and
+  // so the gap between the posts as seen from where the robot stands, without a pose.
+  NumberOut blue_left = number_out("blue_goal_left", "normalised image x of the goal's left side");
+  NumberOut blue_right = number_out("blue_goal_right", "normalised image x of its right side");
   BoolOut yellow_visible = bool_out("yellow_goal_visible");
   NumberOut yellow_x = number_out("yellow_goal_x");
   NumberOut yellow_y = number_out("yellow_goal_y");
+  NumberOut yellow_left = number_out("yellow_goal_left");
+  NumberOut yellow_right = number_out("yellow_goal_right");
   BoolOut pose_valid = bool_out("pose_valid", "robot pose from a goal with both posts");
   NumberOut pose_x = number_out("pose_x", "m, field frame");
   NumberOut pose_y = number_out("pose_y");
@@ -149,10 +155,14 @@ class Perception : public Component {
     if (d.blue_goal.visible) {
       blue_x.set(d.blue_goal.x);
       blue_y.set(d.blue_goal.y);
+      blue_left.set(normalise(d.blue_goal.x0 - 0.5, d.width));
+      blue_right.set(normalise(d.blue_goal.x1 + 0.5, d.width));
     }
     if (d.yellow_goal.visible) {
       yellow_x.set(d.yellow_goal.x);
       yellow_y.set(d.yellow_goal.y);
+      yellow_left.set(normalise(d.yellow_goal.x0 - 0.5, d.width));
+      yellow_right.set(normalise(d.yellow_goal.x1 + 0.5, d.width));
     }
     for (const Detection* g : {&d.blue_goal, &d.yellow_goal}) {
       if (!g->visible || !g->posts_visible) continue;

@@ -128,6 +128,11 @@ TEST_F(PerceptionComponent, StimulusChoosesWhatIsComputed) {
   EXPECT_FALSE(last.ball.visible);
   EXPECT_TRUE(out("blue_goal_visible"));
   EXPECT_TRUE(last.blue_goal.posts_visible);
+  // The goal's sides: its bounding box's outer pixel edges, normalised, around its centre.
+  EXPECT_NEAR(out("blue_goal_left"), 2.0 * last.blue_goal.x0 / 640 - 1, 1e-9);
+  EXPECT_NEAR(out("blue_goal_right"), 2.0 * (last.blue_goal.x1 + 1) / 640 - 1, 1e-9);
+  EXPECT_LT(out("blue_goal_left"), out("blue_goal_x"));
+  EXPECT_GT(out("blue_goal_right"), out("blue_goal_x"));
   EXPECT_FALSE(out("yellow_goal_visible"));
 
   set("stimulus", 3);  // everything (activa perceive)
