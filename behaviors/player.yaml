@@ -48,27 +48,34 @@ lua: |
     return 'kick_lateral_' .. side
   end
   -- The goal as the gap between two directions (robot frame, deg): lo on its right, width to
-  -- the left, aim_half_width_m either side of its centre. Where the robot stands (SearchNet's
-  -- pose) puts the ball on the field, and the gap is seen from the ball; without a pose, the
-  -- net's two sides seen in the scan give it from where the robot stands (no x, y then).
-  local goal_half_width = 0.8  -- m: to a post's outer side, which the net's side in the image is
+  -- the left, aim_half_width_m either side of its centre. The net's sides seen whole in the scan
+  -- give it from where the robot stands; else, where the robot stands (SearchNet's pose) and the
+  -- ball give it as seen from the ball. The pose also puts the ball on the field (x, y); its
+  -- heading is the least sure of its parts (a post's distance a little off turns it about the
+  -- goal), so with the sides seen the heading is the one that agrees with them.
+  local goal_half_width = 0.8  -- m: to a post's outer side, which is the net's side in the image
   local function gap()
-    if SearchNet.pose_valid then
-      local th = math.rad(SearchNet.pose_theta_deg)
-      local bx, by = Perception.ball_ground_x, Perception.ball_ground_y
-      local x = SearchNet.pose_x + math.cos(th) * bx - math.sin(th) * by
-      local y = SearchNet.pose_y + math.sin(th) * bx + math.cos(th) * by
-      local dx, w = math.max(params.goal_x - x, 0.05), params.aim_half_width_m
-      local right, left = math.deg(math.atan(-w - y, dx)), math.deg(math.atan(w - y, dx))
-      return {x = x, y = y, dist = math.sqrt(dx * dx + y * y), lo = wrap(right - SearchNet.pose_theta_deg), width = left - right}
-    end
+    local g
     if SearchNet.gap_valid then
       local width = wrap(SearchNet.gap_left_deg - SearchNet.gap_right_deg)
-      if width <= 0 then return nil end
-      local aim = width * params.aim_half_width_m / goal_half_width
-      return {dist = goal_half_width / math.tan(math.rad(width / 2)), lo = wrap(SearchNet.gap_right_deg + (width - aim) / 2), width = aim}
+      if width > 0 then
+        local aim = width * params.aim_half_width_m / goal_half_width
+        g = {dist = goal_half_width / math.tan(math.rad(width / 2)), lo = wrap(SearchNet.gap_right_deg + (width - aim) / 2), width = aim}
+      end
     end
-    return nil
+    if not SearchNet.pose_valid then return g end
+    local px, py = SearchNet.pose_x, SearchNet.pose_y
+    local theta = SearchNet.pose_theta_deg
+    if g then theta = wrap(math.deg(math.atan(-py, params.goal_x - px)) - (g.lo + g.width / 2)) end
+    local th = math.rad(theta)
+    local bx, by = Perception.ball_ground_x, Perception.ball_ground_y
+    local x = px + math.cos(th) * bx - math.sin(th) * by
+    local y = py + math.sin(th) * bx + math.cos(th) * by
+    local dx, w = math.max(params.goal_x - x, 0.05), params.aim_half_width_m
+    local right, left = math.deg(math.atan(-w - y, dx)), math.deg(math.atan(w - y, dx))
+    g = g or {lo = wrap(right - theta), width = left - right}
+    g.x, g.y, g.theta, g.dist, g.ball_width = x, y, theta, math.sqrt(dx * dx + y * y), left - right
+    return g
   end
   local function inside(g, d, margin)
     local off = wrap(d - g.lo)
@@ -82,9 +89,9 @@ lua: |
     local g = Perception.ball_ground_valid and gap()
     if not g then return 'bearing', 0 end
     if g.dist > params.front_reach_m then return 'far', wrap(g.lo + g.width / 2) end
-    if g.x and g.width < params.dribble_below_deg then
+    if g.x and g.ball_width < params.dribble_below_deg then
       local tx = params.goal_x - params.dribble_to_m
-      return 'dribble', wrap(math.deg(math.atan(-g.y, tx - g.x)) - SearchNet.pose_theta_deg)
+      return 'dribble', wrap(math.deg(math.atan(-g.y, tx - g.x)) - g.theta)
     end
     local m = math.min(g.width / 2, params.aim_margin_deg)
     if inside(g, 0, m) then return 'shoot', 0 end

@@ -16,18 +16,14 @@ vars:
   net_pan: {type: number, default: 0, doc: "deg: the net's bearing, left positive"}
   own_seen: {type: bool, default: false, doc: "our own goal was seen in this scan"}
   own_pan: {type: number, default: 0, doc: "deg: our own goal's bearing"}
-  left_seen: {type: bool, default: false, doc: "the net's left side was in the image in this scan"}
-  left_pan: {type: number, default: 0, doc: "deg: its bearing"}
-  right_seen: {type: bool, default: false}
+  whole_seen: {type: bool, default: false, doc: "the whole net was in the image in this scan"}
+  left_pan: {type: number, default: 0, doc: "deg: the bearing of its left side then"}
   right_pan: {type: number, default: 0}
   fixes: {type: number, default: 0, doc: "goal-based poses taken in this scan"}
   pose_x: {type: number, default: 0, doc: "m, field frame: their mean"}
   pose_y: {type: number, default: 0}
   pose_theta: {type: number, default: 0, doc: "deg: their mean, wrapped"}
 lua: |
-  local half_fov_tan = math.tan(math.rad(47.8 / 2))
-  -- Bearing of a goal seen at normalised image x: head pan plus the angle within the image.
-  function bearing(x) return Head.pan_deg - math.deg(math.atan(x * half_fov_tan)) end
   -- The net and our own goal as Perception sees them now, by the goal we play for.
   -- (not "c and a or b" for booleans: that gives b whenever a is false)
   function net_visible()
@@ -35,12 +31,22 @@ lua: |
     return Perception.yellow_goal_visible
   end
   function net_x() return params.goal == 'blue' and Perception.blue_goal_x or Perception.yellow_goal_x end
-  -- The net's sides (normalised image x), and whether a side is in the image, not cut by its border.
-  function net_side(which)
-    if params.goal == 'blue' then return which == 'left' and Perception.blue_goal_left or Perception.blue_goal_right end
-    return which == 'left' and Perception.yellow_goal_left or Perception.yellow_goal_right
+  -- Bearings of the net (robot frame, deg), which Perception takes through its frame's camera pose.
+  function net_bearing(which)
+    if params.goal == 'blue' then
+      if which == 'left' then return Perception.blue_goal_left_deg end
+      if which == 'right' then return Perception.blue_goal_right_deg end
+      return Perception.blue_goal_bearing_deg
+    end
+    if which == 'left' then return Perception.yellow_goal_left_deg end
+    if which == 'right' then return Perception.yellow_goal_right_deg end
+    return Perception.yellow_goal_bearing_deg
   end
-  function side_in_view(which) return net_visible() and math.abs(net_side(which)) < 0.95 end
+  function net_whole()
+    if params.goal == 'blue' then return Perception.blue_goal_visible and Perception.blue_goal_whole end
+    return Perception.yellow_goal_visible and Perception.yellow_goal_whole
+  end
+  function own_bearing() return params.goal == 'blue' and Perception.yellow_goal_bearing_deg or Perception.blue_goal_bearing_deg end
   function own_visible()
     if params.goal == 'blue' then return Perception.yellow_goal_visible end
     return Perception.blue_goal_visible
@@ -57,7 +63,7 @@ outputs:
   net_pan_deg: "net_pan"
   own_goal_seen: {type: bool, value: "own_seen"}
   own_goal_pan_deg: "own_pan"
-  gap_valid: {type: bool, value: "left_seen and right_seen", doc: "both sides of the net were seen in this scan"}
+  gap_valid: {type: bool, value: "whole_seen", doc: "both sides of the net were seen in this scan"}
   gap_left_deg: {value: "left_pan", doc: "the net's left side's bearing (its post's outer edge)"}
   gap_right_deg: "right_pan"
   complete: {type: bool, value: "state == 'Done'"}
@@ -79,26 +85,24 @@ states:
       - {set: in_view, to: false}
       - {set: own_seen, to: false}
       - {set: fixes, to: 0}
-      - {set: left_seen, to: false}
-      - {set: right_seen, to: false}
+      - {set: whole_seen, to: false}
     transitions:
-      # Done once the net was taken centred and both its sides were seen (or it left the view).
-      - {to: Recovering, when: "found and ((centred and left_seen and right_seen) or not in_view) and state_time > 0.3"}
+      # Done once the net was taken centred and whole (or it left the view).
+      - {to: Recovering, when: "found and ((centred and whole_seen) or not in_view) and state_time > 0.3"}
       - {to: Recovering, when: "state_time >= params.sweep_s + 0.3"}
       # Every other step of the scan: note the bearings of the net and of our own goal. A goal
       # at the image border is seen in part: the net's bearing is kept once taken centred.
       - when: "true"
         do:
           - {set: in_view, to: "net_visible()"}
-          - {set: net_pan, to: "net_visible() and not centred and bearing(net_x()) or net_pan"}
+          - {set: net_pan, to: "net_visible() and not centred and net_bearing() or net_pan"}
           - {set: found, to: "found or net_visible()"}
           - {set: centred, to: "centred or (net_visible() and math.abs(net_x()) < 0.25)"}
-          - {set: own_pan, to: "own_visible() and bearing(own_x()) or own_pan"}
+          - {set: own_pan, to: "own_visible() and own_bearing() or own_pan"}
           - {set: own_seen, to: "own_seen or own_visible()"}
-          - {set: left_pan, to: "side_in_view('left') and bearing(net_side('left')) or left_pan"}
-          - {set: left_seen, to: "left_seen or side_in_view('left')"}
-          - {set: right_pan, to: "side_in_view('right') and bearing(net_side('right')) or right_pan"}
-          - {set: right_seen, to: "right_seen or side_in_view('right')"}
+          - {set: left_pan, to: "net_whole() and net_bearing('left') or left_pan"}
+          - {set: right_pan, to: "net_whole() and net_bearing('right') or right_pan"}
+          - {set: whole_seen, to: "whole_seen or net_whole()"}
           # A pose from a goal's posts (either goal: ours also says where the robot is).
           - {set: pose_x, to: "Perception.pose_valid and mean(pose_x, Perception.pose_x) or pose_x"}
           - {set: pose_y, to: "Perception.pose_valid and mean(pose_y, Perception.pose_y) or pose_y"}

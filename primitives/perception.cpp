@@ -51,15 +51,20 @@ class Perception : public Component {
   BoolOut blue_visible = bool_out("blue_goal_visible");
   NumberOut blue_x = number_out("blue_goal_x");
   NumberOut blue_y = number_out("blue_goal_y");
-  // A goal's sides, when it is wider than the image: a sweep of the head finds each at a pan and
-  // so the gap between the posts as seen from where the robot stands, without a pose.
-  NumberOut blue_left = number_out("blue_goal_left", "normalised image x of the goal's left side");
-  NumberOut blue_right = number_out("blue_goal_right", "normalised image x of its right side");
+  // Bearings (robot frame, deg, left positive) through the camera pose of the frame itself, so a
+  // sweeping head adds no lag: of the goal's centre and, when the whole goal is in the image, of
+  // its sides -- the gap between the posts as seen from where the robot stands, without a pose.
+  NumberOut blue_bearing = number_out("blue_goal_bearing_deg");
+  BoolOut blue_whole = bool_out("blue_goal_whole", "both sides of the goal inside the image");
+  NumberOut blue_left = number_out("blue_goal_left_deg", "bearing of the goal's left side");
+  NumberOut blue_right = number_out("blue_goal_right_deg", "bearing of its right side");
   BoolOut yellow_visible = bool_out("yellow_goal_visible");
   NumberOut yellow_x = number_out("yellow_goal_x");
   NumberOut yellow_y = number_out("yellow_goal_y");
-  NumberOut yellow_left = number_out("yellow_goal_left");
-  NumberOut yellow_right = number_out("yellow_goal_right");
+  NumberOut yellow_bearing = number_out("yellow_goal_bearing_deg");
+  BoolOut yellow_whole = bool_out("yellow_goal_whole");
+  NumberOut yellow_left = number_out("yellow_goal_left_deg");
+  NumberOut yellow_right = number_out("yellow_goal_right_deg");
   BoolOut pose_valid = bool_out("pose_valid", "robot pose from a goal with both posts");
   NumberOut pose_x = number_out("pose_x", "m, field frame");
   NumberOut pose_y = number_out("pose_y");
@@ -151,18 +156,18 @@ class Perception : public Component {
     blue_visible.set(asked && d.blue_goal.visible);
     yellow_visible.set(asked && d.yellow_goal.visible);
     pose_valid.set(false);
+    blue_whole.set(false);
+    yellow_whole.set(false);
     if (!asked) return;
     if (d.blue_goal.visible) {
       blue_x.set(d.blue_goal.x);
       blue_y.set(d.blue_goal.y);
-      blue_left.set(normalise(d.blue_goal.x0 - 0.5, d.width));
-      blue_right.set(normalise(d.blue_goal.x1 + 0.5, d.width));
+      publish_sides(d.blue_goal, cam, pose, blue_bearing, blue_whole, blue_left, blue_right);
     }
     if (d.yellow_goal.visible) {
       yellow_x.set(d.yellow_goal.x);
       yellow_y.set(d.yellow_goal.y);
-      yellow_left.set(normalise(d.yellow_goal.x0 - 0.5, d.width));
-      yellow_right.set(normalise(d.yellow_goal.x1 + 0.5, d.width));
+      publish_sides(d.yellow_goal, cam, pose, yellow_bearing, yellow_whole, yellow_left, yellow_right);
     }
     for (const Detection* g : {&d.blue_goal, &d.yellow_goal}) {
       if (!g->visible || !g->posts_visible) continue;
@@ -177,6 +182,21 @@ class Perception : public Component {
         break;
       }
     }
+  }
+
+  // The bearing of image point (u, v) (pixel index coordinates) in the robot frame.
+  static double bearing_of(const PinholeCamera& cam, const Eigen::Isometry3d& pose, double u, double v) {
+    const Eigen::Vector3d r = pose.linear() * cam.ray(u, v);
+    return platform::degrees(std::atan2(r.y(), r.x()));
+  }
+
+  // A side cut by the image border is not the goal's side: "whole" only with a pixel of margin.
+  static void publish_sides(const Detection& g, const PinholeCamera& cam, const Eigen::Isometry3d& pose,
+                            NumberOut& bearing, BoolOut& whole, NumberOut& left, NumberOut& right) {
+    bearing.set(bearing_of(cam, pose, g.cx, g.cy));
+    whole.set(g.x0 > 0 && g.x1 < cam.width - 1);
+    left.set(bearing_of(cam, pose, g.x0 - 0.5, g.cy));
+    right.set(bearing_of(cam, pose, g.x1 + 0.5, g.cy));
   }
 
   bool on_carpet(double x, double y) const {

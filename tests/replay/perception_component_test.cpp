@@ -123,16 +123,19 @@ TEST_F(PerceptionComponent, StimulusChoosesWhatIsComputed) {
   EXPECT_NEAR(out("ball_x"), 2.0 * 300.5 / 640 - 1, 0.01);
 
   set("stimulus", 1);  // goals
+  robot.bottom_pose = camera_pose(0.45, 0);  // level: a column's bearing is atan of its offset
   show(field_with_ball_and_goal(), platform::CameraId::Bottom);
   EXPECT_FALSE(out("ball_visible"));
   EXPECT_FALSE(last.ball.visible);
   EXPECT_TRUE(out("blue_goal_visible"));
   EXPECT_TRUE(last.blue_goal.posts_visible);
-  // The goal's sides: its bounding box's outer pixel edges, normalised, around its centre.
-  EXPECT_NEAR(out("blue_goal_left"), 2.0 * last.blue_goal.x0 / 640 - 1, 1e-9);
-  EXPECT_NEAR(out("blue_goal_right"), 2.0 * (last.blue_goal.x1 + 1) / 640 - 1, 1e-9);
-  EXPECT_LT(out("blue_goal_left"), out("blue_goal_x"));
-  EXPECT_GT(out("blue_goal_right"), out("blue_goal_x"));
+  // The goal's bearings (left positive): its sides are the outer edges of columns 100 and 411.
+  const double fx = 320 / std::tan(0.8343 / 2);
+  EXPECT_TRUE(out("blue_goal_whole"));
+  EXPECT_NEAR(out("blue_goal_left_deg"), std::atan((320 - 100) / fx) * 180 / M_PI, 1e-6);
+  EXPECT_NEAR(out("blue_goal_right_deg"), std::atan((320 - 412) / fx) * 180 / M_PI, 1e-6);
+  EXPECT_GT(out("blue_goal_bearing_deg"), out("blue_goal_right_deg"));
+  EXPECT_LT(out("blue_goal_bearing_deg"), out("blue_goal_left_deg"));
   EXPECT_FALSE(out("yellow_goal_visible"));
 
   set("stimulus", 3);  // everything (activa perceive)
