@@ -6,8 +6,8 @@ cases:
   - name: the net seen whole near the centre ends the sweep, and the head goes back to the ball
     stubs:
       - {at: 0, Head: {pan_deg: 30, tilt_deg: 15}}
-      - {at: 1, Head: {pan_deg: -50}, Perception: {blue_goal_visible: true, blue_goal_x: 0.1, blue_goal_bearing_deg: -52.5,
-                                                   blue_goal_whole: true, blue_goal_left_deg: -40, blue_goal_right_deg: -65}}
+      - {at: 1, Head: {pan_deg: -50}, Perception: {blue_goal_visible: true, blue_goal_x: 0.1, blue_goal_bearing_deg: -52.5, blue_goal_posts: true,
+                                                   blue_goal_left_in: true, blue_goal_left_deg: -40, blue_goal_right_in: true, blue_goal_right_deg: -65}}
       - {at: 1.5, Perception: {blue_goal_visible: false}}
       - {at: 2, Head: {at_target: true}}
     expect:
@@ -55,6 +55,32 @@ cases:
       - at: 4.35
         state: Recovering
         outputs: {net_found: true, gap_valid: false}
+  - name: a close net seen one post at a time gives its outermost sides once the sweep is past it
+    stubs:
+      # the right post alone, then the left one (the sweep turns the head left), then nothing
+      - {at: 1, Perception: {blue_goal_visible: true, blue_goal_x: 0.1, blue_goal_bearing_deg: -30,
+                             blue_goal_left_in: true, blue_goal_left_deg: -27, blue_goal_right_in: true, blue_goal_right_deg: -33}}
+      - {at: 1.5, Perception: {blue_goal_x: -0.9, blue_goal_bearing_deg: 10, blue_goal_left_in: false, blue_goal_left_deg: 35,
+                               blue_goal_right_in: true, blue_goal_right_deg: -20}}
+      - {at: 2, Perception: {blue_goal_x: 0.1, blue_goal_bearing_deg: 30, blue_goal_left_in: true, blue_goal_left_deg: 33,
+                             blue_goal_right_in: true, blue_goal_right_deg: 27}}
+      - {at: 2.5, Perception: {blue_goal_visible: false}}
+    expect:
+      - at: 1.05
+        vars: {centred: true, left_seen: true, right_seen: true, left_pan: -27, right_pan: -33}
+        outputs: {gap_valid: false}  # one post: not yet the goal's sides
+      - at: 1.55
+        state: Scanning
+        vars: {left_pan: -27, right_pan: -33}  # a side cut by the image border is not taken
+      - at: 2.05
+        state: Scanning
+        vars: {left_pan: 33, right_pan: -33}
+      - at: 2.55
+        state: Scanning
+        vars: {passed: true}
+        outputs: {gap_valid: true, gap_left_deg: 33, gap_right_deg: -33}
+      - at: 2.65
+        state: Recovering
   - name: the goal-based poses of the scan are averaged, the heading across +-180
     stubs:
       - {at: 0.5, Perception: {pose_valid: true, pose_x: -1.0, pose_y: 0.5, pose_theta_deg: 170}}

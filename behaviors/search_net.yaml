@@ -16,9 +16,12 @@ vars:
   net_pan: {type: number, default: 0, doc: "deg: the net's bearing, left positive"}
   own_seen: {type: bool, default: false, doc: "our own goal was seen in this scan"}
   own_pan: {type: number, default: 0, doc: "deg: our own goal's bearing"}
-  whole_seen: {type: bool, default: false, doc: "the whole net was in the image in this scan"}
-  left_pan: {type: number, default: 0, doc: "deg: the bearing of its left side then"}
-  right_pan: {type: number, default: 0}
+  whole_seen: {type: bool, default: false, doc: "the net was seen with both posts in one image in this scan"}
+  passed: {type: bool, default: false, doc: "the net came into the image and left it again in this scan"}
+  left_seen: {type: bool, default: false, doc: "the net's left side was inside the image in this scan"}
+  left_pan: {type: number, default: 0, doc: "deg: the leftmost bearing of it (a post seen alone has two sides)"}
+  right_seen: {type: bool, default: false}
+  right_pan: {type: number, default: 0, doc: "deg: the rightmost"}
   fixes: {type: number, default: 0, doc: "goal-based poses taken in this scan"}
   pose_x: {type: number, default: 0, doc: "m, field frame: their mean"}
   pose_y: {type: number, default: 0}
@@ -42,9 +45,15 @@ lua: |
     if which == 'right' then return Perception.yellow_goal_right_deg end
     return Perception.yellow_goal_bearing_deg
   end
+  function net_side_in(which)
+    if params.goal == 'blue' then
+      return Perception.blue_goal_visible and (which == 'left' and Perception.blue_goal_left_in or which == 'right' and Perception.blue_goal_right_in)
+    end
+    return Perception.yellow_goal_visible and (which == 'left' and Perception.yellow_goal_left_in or which == 'right' and Perception.yellow_goal_right_in)
+  end
   function net_whole()
-    if params.goal == 'blue' then return Perception.blue_goal_visible and Perception.blue_goal_whole end
-    return Perception.yellow_goal_visible and Perception.yellow_goal_whole
+    if params.goal == 'blue' then return Perception.blue_goal_visible and Perception.blue_goal_posts end
+    return Perception.yellow_goal_visible and Perception.yellow_goal_posts
   end
   function own_bearing() return params.goal == 'blue' and Perception.yellow_goal_bearing_deg or Perception.blue_goal_bearing_deg end
   function own_visible()
@@ -63,7 +72,8 @@ outputs:
   net_pan_deg: "net_pan"
   own_goal_seen: {type: bool, value: "own_seen"}
   own_goal_pan_deg: "own_pan"
-  gap_valid: {type: bool, value: "whole_seen", doc: "both sides of the net were seen in this scan"}
+  # The outermost sides are the net's once both posts were in one image, or the sweep went past it.
+  gap_valid: {type: bool, value: "left_seen and right_seen and (whole_seen or passed) and left_pan > right_pan", doc: "both sides of the net were seen in this scan"}
   gap_left_deg: {value: "left_pan", doc: "the net's left side's bearing (its post's outer edge)"}
   gap_right_deg: "right_pan"
   complete: {type: bool, value: "state == 'Done'"}
@@ -86,6 +96,9 @@ states:
       - {set: own_seen, to: false}
       - {set: fixes, to: 0}
       - {set: whole_seen, to: false}
+      - {set: passed, to: false}
+      - {set: left_seen, to: false}
+      - {set: right_seen, to: false}
     transitions:
       # Done once the net was taken centred and whole (or it left the view).
       - {to: Recovering, when: "found and ((centred and whole_seen) or not in_view) and state_time > 0.3"}
@@ -94,14 +107,17 @@ states:
       # at the image border is seen in part: the net's bearing is kept once taken centred.
       - when: "true"
         do:
+          - {set: passed, to: "passed or (found and not net_visible())"}
           - {set: in_view, to: "net_visible()"}
           - {set: net_pan, to: "net_visible() and not centred and net_bearing() or net_pan"}
           - {set: found, to: "found or net_visible()"}
           - {set: centred, to: "centred or (net_visible() and math.abs(net_x()) < 0.25)"}
           - {set: own_pan, to: "own_visible() and own_bearing() or own_pan"}
           - {set: own_seen, to: "own_seen or own_visible()"}
-          - {set: left_pan, to: "net_whole() and net_bearing('left') or left_pan"}
-          - {set: right_pan, to: "net_whole() and net_bearing('right') or right_pan"}
+          - {set: left_pan, to: "net_side_in('left') and (left_seen and math.max(left_pan, net_bearing('left')) or net_bearing('left')) or left_pan"}
+          - {set: left_seen, to: "left_seen or net_side_in('left')"}
+          - {set: right_pan, to: "net_side_in('right') and (right_seen and math.min(right_pan, net_bearing('right')) or net_bearing('right')) or right_pan"}
+          - {set: right_seen, to: "right_seen or net_side_in('right')"}
           - {set: whole_seen, to: "whole_seen or net_whole()"}
           # A pose from a goal's posts (either goal: ours also says where the robot is).
           - {set: pose_x, to: "Perception.pose_valid and mean(pose_x, Perception.pose_x) or pose_x"}

@@ -52,18 +52,24 @@ class Perception : public Component {
   NumberOut blue_x = number_out("blue_goal_x");
   NumberOut blue_y = number_out("blue_goal_y");
   // Bearings (robot frame, deg, left positive) through the camera pose of the frame itself, so a
-  // sweeping head adds no lag: of the goal's centre and, when the whole goal is in the image, of
-  // its sides -- the gap between the posts as seen from where the robot stands, without a pose.
+  // sweeping head adds no lag: of the goal's centre and of its sides, each when it is inside the
+  // image (not cut by its border). A close goal is wider than the image, and its posts may be
+  // seen apart: over a sweep, the outermost sides seen are the gap between the posts as seen
+  // from where the robot stands, without a pose.
   NumberOut blue_bearing = number_out("blue_goal_bearing_deg");
-  BoolOut blue_whole = bool_out("blue_goal_whole", "both sides of the goal inside the image");
+  BoolOut blue_posts = bool_out("blue_goal_posts", "both posts in the image: the sides are the goal's");
+  BoolOut blue_left_in = bool_out("blue_goal_left_in", "the goal's left side is inside the image");
   NumberOut blue_left = number_out("blue_goal_left_deg", "bearing of the goal's left side");
+  BoolOut blue_right_in = bool_out("blue_goal_right_in");
   NumberOut blue_right = number_out("blue_goal_right_deg", "bearing of its right side");
   BoolOut yellow_visible = bool_out("yellow_goal_visible");
   NumberOut yellow_x = number_out("yellow_goal_x");
   NumberOut yellow_y = number_out("yellow_goal_y");
   NumberOut yellow_bearing = number_out("yellow_goal_bearing_deg");
-  BoolOut yellow_whole = bool_out("yellow_goal_whole");
+  BoolOut yellow_posts = bool_out("yellow_goal_posts");
+  BoolOut yellow_left_in = bool_out("yellow_goal_left_in");
   NumberOut yellow_left = number_out("yellow_goal_left_deg");
+  BoolOut yellow_right_in = bool_out("yellow_goal_right_in");
   NumberOut yellow_right = number_out("yellow_goal_right_deg");
   BoolOut pose_valid = bool_out("pose_valid", "robot pose from a goal with both posts");
   NumberOut pose_x = number_out("pose_x", "m, field frame");
@@ -156,18 +162,18 @@ class Perception : public Component {
     blue_visible.set(asked && d.blue_goal.visible);
     yellow_visible.set(asked && d.yellow_goal.visible);
     pose_valid.set(false);
-    blue_whole.set(false);
-    yellow_whole.set(false);
+    for (BoolOut* in : {&blue_posts, &blue_left_in, &blue_right_in, &yellow_posts, &yellow_left_in, &yellow_right_in})
+      in->set(false);
     if (!asked) return;
     if (d.blue_goal.visible) {
       blue_x.set(d.blue_goal.x);
       blue_y.set(d.blue_goal.y);
-      publish_sides(d.blue_goal, cam, pose, blue_bearing, blue_whole, blue_left, blue_right);
+      publish_sides(d.blue_goal, cam, pose, blue_bearing, {&blue_posts, &blue_left_in, &blue_left, &blue_right_in, &blue_right});
     }
     if (d.yellow_goal.visible) {
       yellow_x.set(d.yellow_goal.x);
       yellow_y.set(d.yellow_goal.y);
-      publish_sides(d.yellow_goal, cam, pose, yellow_bearing, yellow_whole, yellow_left, yellow_right);
+      publish_sides(d.yellow_goal, cam, pose, yellow_bearing, {&yellow_posts, &yellow_left_in, &yellow_left, &yellow_right_in, &yellow_right});
     }
     for (const Detection* g : {&d.blue_goal, &d.yellow_goal}) {
       if (!g->visible || !g->posts_visible) continue;
@@ -190,13 +196,22 @@ class Perception : public Component {
     return platform::degrees(std::atan2(r.y(), r.x()));
   }
 
-  // A side cut by the image border is not the goal's side: "whole" only with a pixel of margin.
+  struct SideOutputs {
+    BoolOut* posts;
+    BoolOut* left_in;
+    NumberOut* left;
+    BoolOut* right_in;
+    NumberOut* right;
+  };
+  // A side cut by the image border is not the goal's side: inside only with a pixel of margin.
   static void publish_sides(const Detection& g, const PinholeCamera& cam, const Eigen::Isometry3d& pose,
-                            NumberOut& bearing, BoolOut& whole, NumberOut& left, NumberOut& right) {
+                            NumberOut& bearing, const SideOutputs& out) {
     bearing.set(bearing_of(cam, pose, g.cx, g.cy));
-    whole.set(g.x0 > 0 && g.x1 < cam.width - 1);
-    left.set(bearing_of(cam, pose, g.x0 - 0.5, g.cy));
-    right.set(bearing_of(cam, pose, g.x1 + 0.5, g.cy));
+    out.posts->set(g.posts_visible);
+    out.left_in->set(g.x0 > 0);
+    out.left->set(bearing_of(cam, pose, g.x0 - 0.5, g.cy));
+    out.right_in->set(g.x1 < cam.width - 1);
+    out.right->set(bearing_of(cam, pose, g.x1 + 0.5, g.cy));
   }
 
   bool on_carpet(double x, double y) const {

@@ -131,7 +131,9 @@ TEST_F(PerceptionComponent, StimulusChoosesWhatIsComputed) {
   EXPECT_TRUE(last.blue_goal.posts_visible);
   // The goal's bearings (left positive): its sides are the outer edges of columns 100 and 411.
   const double fx = 320 / std::tan(0.8343 / 2);
-  EXPECT_TRUE(out("blue_goal_whole"));
+  EXPECT_TRUE(out("blue_goal_posts"));
+  EXPECT_TRUE(out("blue_goal_left_in"));
+  EXPECT_TRUE(out("blue_goal_right_in"));
   EXPECT_NEAR(out("blue_goal_left_deg"), std::atan((320 - 100) / fx) * 180 / M_PI, 1e-6);
   EXPECT_NEAR(out("blue_goal_right_deg"), std::atan((320 - 412) / fx) * 180 / M_PI, 1e-6);
   EXPECT_GT(out("blue_goal_bearing_deg"), out("blue_goal_right_deg"));
