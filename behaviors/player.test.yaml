@@ -40,7 +40,8 @@ cases:
         state: Kick
         vars: {chosen: kick_lateral_left}
         outputs: {kick: kick_lateral_left}
-  - name: the net at an angle is first walked round, towards it, twice at most
+  - name: the net at an angle is first walked round, towards it, max_orbits times at most
+    params: {max_orbits: 2}
     stubs:
       - {at: 0, Perception: {ball_visible: true, ball_ground_valid: true, ball_distance: 0.2}}
       - {at: 1, SearchNet: {complete: true, net_found: true, net_pan_deg: 40}}

@@ -19,6 +19,8 @@ params:
   front_reach_m: {type: number, default: 3.2, min: 0.5, max: 10, doc: "a front kick reaches the goal from this far"}
   diagonal_reach_m: {type: number, default: 1.2, min: 0, max: 5, doc: "a diagonal kick (45 deg, +-15) from this far, inside the gap by 15 deg"}
   dribble_below_deg: {type: number, default: 8, min: 0, max: 90, doc: "a gap narrower than this, near the goal: walk the ball out in front of it"}
+  pose_agrees_deg: {type: number, default: 12, min: 1, max: 90, doc: "a pose is used if it puts the net's sides within this of where the scan saw them"}
+  max_orbits: {type: number, default: 3, min: 0, max: 10, doc: "walks round the ball between two approaches"}
   dribble_to_m: {type: number, default: 0.8, min: 0.2, max: 3, doc: "towards the point this far before the goal's centre"}
 vars:
   chosen: {type: enum, values: [kick_front_left, kick_front_right, kick_diagonal_left, kick_diagonal_right, kick_lateral_left, kick_lateral_right], default: kick_front_right, doc: "the kick chosen on leaving SeekNet"}
@@ -66,7 +68,14 @@ lua: |
     if not SearchNet.pose_valid then return g end
     local px, py = SearchNet.pose_x, SearchNet.pose_y
     local theta = SearchNet.pose_theta_deg
-    if g then theta = wrap(math.deg(math.atan(-py, params.goal_x - px)) - (g.lo + g.width / 2)) end
+    if g then
+      -- A pose that puts the posts' sides elsewhere than they were seen is off (seen: 1.6 m).
+      local function off(side_y, seen) return math.abs(wrap(math.deg(math.atan(side_y - py, params.goal_x - px)) - theta - seen)) end
+      if off(goal_half_width, SearchNet.gap_left_deg) > params.pose_agrees_deg or off(-goal_half_width, SearchNet.gap_right_deg) > params.pose_agrees_deg then
+        return g
+      end
+      theta = wrap(math.deg(math.atan(-py, params.goal_x - px)) - (g.lo + g.width / 2))
+    end
     local th = math.rad(theta)
     local bx, by = Perception.ball_ground_x, Perception.ball_ground_y
     local x = px + math.cos(th) * bx - math.sin(th) * by
@@ -115,7 +124,7 @@ lua: |
     local mode, d = decide()
     return kick_towards(mode == 'bearing' and net_bearing() or d)
   end
-  -- Where to walk round the ball to (twice at most between two approaches): by the plan, or
+  -- Where to walk round the ball to (max_orbits times between two approaches): by the plan, or
   -- by the net's bearing when it is off to the side but not behind.
   function orbit_deg()
     local mode, d = decide()
@@ -123,7 +132,7 @@ lua: |
     return d
   end
   function should_orbit()
-    if orbits >= 2 then return false end
+    if orbits >= params.max_orbits then return false end
     local mode, d = decide()
     if mode == 'bearing' then
       d = SearchNet.net_pan_deg

@@ -55,13 +55,15 @@ cases:
       - at: 4.35
         state: Recovering
         outputs: {net_found: true, gap_valid: false}
-  - name: a close net seen one post at a time gives its outermost sides once the sweep is past it
+  - name: a close net seen one post at a time gives its outermost sides, and the sweep goes on between the posts
     stubs:
-      # the right post alone, then the left one (the sweep turns the head left), then nothing
+      # the right post alone, nothing between the posts, the left one at the border, the left one
+      # (the sweep turns the head left), then nothing
       - {at: 1, Perception: {blue_goal_visible: true, blue_goal_x: 0.1, blue_goal_bearing_deg: -30,
                              blue_goal_left_in: true, blue_goal_left_deg: -27, blue_goal_right_in: true, blue_goal_right_deg: -33}}
-      - {at: 1.5, Perception: {blue_goal_x: -0.9, blue_goal_bearing_deg: 10, blue_goal_left_in: false, blue_goal_left_deg: 35,
-                               blue_goal_right_in: true, blue_goal_right_deg: -20}}
+      - {at: 1.2, Perception: {blue_goal_visible: false}}
+      - {at: 1.5, Perception: {blue_goal_visible: true, blue_goal_x: -0.9, blue_goal_bearing_deg: 10, blue_goal_left_in: false,
+                               blue_goal_left_deg: 35, blue_goal_right_in: true, blue_goal_right_deg: -20}}
       - {at: 2, Perception: {blue_goal_x: 0.1, blue_goal_bearing_deg: 30, blue_goal_left_in: true, blue_goal_left_deg: 33,
                              blue_goal_right_in: true, blue_goal_right_deg: 27}}
       - {at: 2.5, Perception: {blue_goal_visible: false}}
@@ -69,15 +71,15 @@ cases:
       - at: 1.05
         vars: {centred: true, left_seen: true, right_seen: true, left_pan: -27, right_pan: -33}
         outputs: {gap_valid: false}  # one post: not yet the goal's sides
+      - at: 1.45
+        state: Scanning
+        vars: {in_view: false}
       - at: 1.55
         state: Scanning
         vars: {left_pan: -27, right_pan: -33}  # a side cut by the image border is not taken
       - at: 2.05
         state: Scanning
         vars: {left_pan: 33, right_pan: -33}
-      - at: 2.55
-        state: Scanning
-        vars: {passed: true}
         outputs: {gap_valid: true, gap_left_deg: 33, gap_right_deg: -33}
       - at: 2.65
         state: Recovering

@@ -7,6 +7,7 @@ rate_hz: 10
 params:
   goal: {type: enum, values: [blue, yellow], default: blue, doc: "the net to find"}
   sweep_s: {type: number, default: 4, min: 1, max: 20}
+  close_gap_deg: {type: number, default: 25, min: 0, max: 180, doc: "the net never whole in the image (close): its outermost sides are its own once this far apart (a post alone is a few degrees wide)"}
 vars:
   saved_pan: {type: number, default: 0, doc: "deg: where the head looked (at the ball) when the scan began"}
   saved_tilt: {type: number, default: 20, doc: "deg: likewise"}
@@ -17,7 +18,6 @@ vars:
   own_seen: {type: bool, default: false, doc: "our own goal was seen in this scan"}
   own_pan: {type: number, default: 0, doc: "deg: our own goal's bearing"}
   whole_seen: {type: bool, default: false, doc: "the net was seen with both posts in one image in this scan"}
-  passed: {type: bool, default: false, doc: "the net came into the image and left it again in this scan"}
   left_seen: {type: bool, default: false, doc: "the net's left side was inside the image in this scan"}
   left_pan: {type: number, default: 0, doc: "deg: the leftmost bearing of it (a post seen alone has two sides)"}
   right_seen: {type: bool, default: false}
@@ -55,6 +55,11 @@ lua: |
     if params.goal == 'blue' then return Perception.blue_goal_visible and Perception.blue_goal_posts end
     return Perception.yellow_goal_visible and Perception.yellow_goal_posts
   end
+  -- The outermost sides seen are the net's once both posts were in one image, or, close, once
+  -- they are wider apart than a post alone.
+  function gap_seen()
+    return left_seen and right_seen and left_pan > right_pan and (whole_seen or left_pan - right_pan >= params.close_gap_deg)
+  end
   function own_bearing() return params.goal == 'blue' and Perception.yellow_goal_bearing_deg or Perception.blue_goal_bearing_deg end
   function own_visible()
     if params.goal == 'blue' then return Perception.yellow_goal_visible end
@@ -72,8 +77,7 @@ outputs:
   net_pan_deg: "net_pan"
   own_goal_seen: {type: bool, value: "own_seen"}
   own_goal_pan_deg: "own_pan"
-  # The outermost sides are the net's once both posts were in one image, or the sweep went past it.
-  gap_valid: {type: bool, value: "left_seen and right_seen and (whole_seen or passed) and left_pan > right_pan", doc: "both sides of the net were seen in this scan"}
+  gap_valid: {type: bool, value: "gap_seen()", doc: "both sides of the net were seen in this scan"}
   gap_left_deg: {value: "left_pan", doc: "the net's left side's bearing (its post's outer edge)"}
   gap_right_deg: "right_pan"
   complete: {type: bool, value: "state == 'Done'"}
@@ -96,18 +100,17 @@ states:
       - {set: own_seen, to: false}
       - {set: fixes, to: 0}
       - {set: whole_seen, to: false}
-      - {set: passed, to: false}
       - {set: left_seen, to: false}
       - {set: right_seen, to: false}
     transitions:
-      # Done once the net was taken centred and whole (or it left the view).
-      - {to: Recovering, when: "found and ((centred and whole_seen) or not in_view) and state_time > 0.3"}
+      # Done once the net was taken centred and whole, or it left the view with both its sides
+      # seen (between the posts of a close net nothing of it may be in view).
+      - {to: Recovering, when: "found and ((centred and whole_seen) or (not in_view and gap_seen())) and state_time > 0.3"}
       - {to: Recovering, when: "state_time >= params.sweep_s + 0.3"}
       # Every other step of the scan: note the bearings of the net and of our own goal. A goal
       # at the image border is seen in part: the net's bearing is kept once taken centred.
       - when: "true"
         do:
-          - {set: passed, to: "passed or (found and not net_visible())"}
           - {set: in_view, to: "net_visible()"}
           - {set: net_pan, to: "net_visible() and not centred and net_bearing() or net_pan"}
           - {set: found, to: "found or net_visible()"}
