@@ -92,3 +92,51 @@ cases:
       - at: 0.35
         state: Fallen
         active: {Inertial: {}, FixMove: {movement: getup_back}}
+  # Where the robot stands: the net's sides seen in the scan, and SearchNet's pose.
+  - name: the net's sides either side of straight ahead give a front kick, whatever the net's centre says
+    stubs:
+      - {at: 0, Perception: {ball_visible: true, ball_ground_valid: true, ball_distance: 0.2, ball_ground_x: 0.2, ball_ground_y: -0.03}}
+      - {at: 1, SearchNet: {complete: true, net_found: true, net_pan_deg: 30, gap_valid: true, gap_left_deg: 20, gap_right_deg: -20}}
+    expect:
+      - at: 1.05
+        state: Kick
+        vars: {plan: shoot, chosen: kick_front_right}
+  - name: the gap off to the right is walked round to, to its nearest direction inside the margin
+    stubs:
+      - {at: 0, Perception: {ball_visible: true, ball_ground_valid: true, ball_distance: 0.2, ball_ground_x: 0.2}}
+      - {at: 1, SearchNet: {complete: true, net_found: true, net_pan_deg: -30, gap_valid: true, gap_left_deg: -10, gap_right_deg: -50}}
+    expect:
+      # aimed 0.45 of 0.8 m either side of the centre: -41.25 .. -18.75 deg, 6 deg inside that
+      - at: 1.05
+        state: Orbit
+        vars: {plan: orbit, orbit_pan: "~ -24.75", orbits: 1}
+        active: {Inertial: {}, Perception: {}, FaceBall: {}, Orbit: {direction: -1}}
+  - name: a goal too far to reach is kicked towards without walking round for a few degrees
+    stubs:
+      - {at: 0, Perception: {ball_visible: true, ball_ground_valid: true, ball_distance: 0.2, ball_ground_x: 0.2, ball_ground_y: 0.02}}
+      - {at: 1, SearchNet: {complete: true, net_found: true, net_pan_deg: 3, gap_valid: true, gap_left_deg: 8, gap_right_deg: -2}}
+    expect:
+      - at: 1.05
+        state: Kick
+        vars: {plan: far, chosen: kick_front_left}
+  - name: in a corner the gap seen from the ball is too narrow, so the ball is walked out in front of the goal
+    stubs:
+      - {at: 0, Perception: {ball_visible: true, ball_ground_valid: true, ball_distance: 0.2, ball_ground_x: 0.2, ball_ground_y: 0}}
+      # at (2.7, 1.8) facing -105 deg: the ball at (2.65, 1.61), the gap 7.2 deg wide; (2.2, 0) ahead
+      - {at: 1, SearchNet: {complete: true, net_found: true, net_pan_deg: 30, pose_valid: true, pose_x: 2.7, pose_y: 1.8, pose_theta_deg: -105}}
+    expect:
+      - at: 1.05
+        state: Dribble
+        vars: {plan: dribble, dribble_s: 12}
+        active: {Inertial: {}, Perception: {stimulus: ball}, FollowBall: {}}
+      - at: 13.15
+        state: Approach
+  - name: the same corner, but the pose heading off the net's sides as seen is not used
+    stubs:
+      - {at: 0, Perception: {ball_visible: true, ball_ground_valid: true, ball_distance: 0.2, ball_ground_x: 0.2, ball_ground_y: 0}}
+      - {at: 1, SearchNet: {complete: true, net_found: true, net_pan_deg: 0, gap_valid: true, gap_left_deg: 20, gap_right_deg: -20,
+                            pose_valid: true, pose_x: 2.7, pose_y: 1.8, pose_theta_deg: -120}}
+    expect:
+      - at: 1.05
+        state: Kick
+        vars: {plan: shoot}
