@@ -1,10 +1,11 @@
 # yaml-language-server: $schema=../schemas/behavior.schema.json
 # Player (paper 5.7): the forward. Find the ball, walk to it, look for the net, kick towards it;
-# get up when fallen. Where SearchNet's scan saw a goal's posts it also says where the robot
-# stands; then the kick is aimed between the posts as seen from the ball (not at the net's
-# centre as seen from the robot), and a ball near the goal line outside the posts, where that
-# gap is too narrow to hit, is walked through towards the front of the goal instead. Without a
-# pose from this scan, the net's bearing decides as before.
+# get up when fallen. SearchNet's scan also gives where the robot stands: the net's two sides
+# (the gap between its posts) and, from a goal's posts, the robot's pose. The kick is then aimed
+# inside the gap (not at the net's centre), the robot walks round the ball only as far as the
+# nearest direction inside it, and a ball near the goal line outside the posts, where the gap
+# seen from the ball is too narrow to hit, is walked through towards the front of the goal. A
+# scan that saw neither leaves the choice to the net's bearing, as before.
 component: Player
 rate_hz: 10
 params:
@@ -26,9 +27,9 @@ vars:
   chosen: {type: enum, values: [kick_front_left, kick_front_right, kick_diagonal_left, kick_diagonal_right, kick_lateral_left, kick_lateral_right], default: kick_front_right, doc: "the kick chosen on leaving SeekNet"}
   last_bearing: {type: number, default: 1, doc: "deg: where the ball was last seen on the ground, left positive"}
   last_distance: {type: number, default: 9, doc: "m: how far the ball was last seen (far at the start and after a kick)"}
-  orbit_pan: {type: number, default: 0, doc: "deg: the net's bearing when the orbit began"}
+  orbit_pan: {type: number, default: 0, doc: "deg: how far to walk round the ball (to the plan's direction, or the net's bearing)"}
   orbits: {type: number, default: 0, doc: "orbits since the last approach"}
-  plan: {type: enum, values: [bearing, far, shoot, orbit, dribble], default: bearing, doc: "what the robot's pose said on leaving SeekNet (bearing: there was none)"}
+  plan: {type: enum, values: [bearing, far, shoot, orbit, dribble], default: bearing, doc: "what where the robot stands said on leaving SeekNet (bearing: the scan did not tell)"}
   dribble_s: {type: number, default: 0, doc: "s: how long to walk the ball"}
 lua: |
   -- Where the ball must lie for each kick (robot frame, m; motions/README.md), to align to.
