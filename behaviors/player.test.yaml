@@ -57,7 +57,7 @@ cases:
       - at: 8.25
         state: Kick
         vars: {orbits: 2, chosen: kick_diagonal_left}
-  - name: the search turns the way the ball was last seen
+  - name: the search turns the way the ball was last seen, and looks near first where it was near
     stubs:
       - {at: 0.5, Perception: {ball_visible: true, ball_ground_valid: true, ball_distance: 1, ball_bearing_deg: -30}}
       - {at: 1.5, Perception: {ball_visible: false, ball_age: 2}}
@@ -65,14 +65,14 @@ cases:
       - at: 0.05
         state: LookForBall
         vars: {last_bearing: 1}
-        active: {Inertial: {}, Perception: {}, SearchBall: {turn: 1}}
+        active: {Inertial: {}, Perception: {}, SearchBall: {turn: 1, first: far}}  # at the start the ball is likely far
       - at: 1.45
         state: Approach
         vars: {last_bearing: -30}
         outputs: {last_ball_bearing_deg: -30}
       - at: 1.55
         state: LookForBall
-        active: {Inertial: {}, Perception: {}, SearchBall: {turn: -1}}
+        active: {Inertial: {}, Perception: {}, SearchBall: {turn: -1, first: near}}  # lost 1 m away
   - name: fallen on its front, it gets up with getup_front and looks for the ball again
     stubs:
       - {at: 1, Inertial: {fallen: true, fallen_front: true}}

@@ -2,6 +2,7 @@
 # SearchBall (paper 5.5): three head sweeps with the robot still -- the bottom camera at tilt 0,
 # the top camera at 12 degrees, the bottom camera looking down at 25 -- each from right to
 # left or back; then the robot turns, a whole turn with the top camera, then one with the bottom.
+# A ball likely far (first: far): the top camera first, and the turn after its one sweep.
 cases:
   - name: the cameras in order, then the turn
     expect:
@@ -38,3 +39,15 @@ cases:
       - at: 3.05
         state: BodySearch
         active: {Perception: {}, Head: {}, Body: {v: 0, w: -1}}
+  - name: a ball likely far is looked for with the top camera first, and not found there, by turning
+    params: {first: far}
+    expect:
+      - at: 0.05
+        state: HeadSearch
+        active: {Perception: {camera: top}, Head: {mode: position, tilt_deg: 12, pan_deg: "< -90"}}
+      - at: 2.95
+        state: HeadSearch
+        active: {Perception: {camera: top}, Head: {pan_deg: "> 90"}}
+      - at: 3.05
+        state: BodySearch
+        active: {Perception: {camera: top}, Head: {tilt_deg: 12}, Body: {v: 0, w: 1}}
