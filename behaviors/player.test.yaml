@@ -65,7 +65,7 @@ cases:
       - at: 0.05
         state: LookForBall
         vars: {last_bearing: 1}
-        active: {Inertial: {}, Perception: {}, SearchBall: {turn: 1, first: far}}  # at the start the ball is likely far
+        active: {Inertial: {}, Perception: {}, SearchBall: {turn: 1, first: near}}  # at the start: the paper's search, bottom camera first
       - at: 1.45
         state: Approach
         vars: {last_bearing: -30}

@@ -26,7 +26,7 @@ params:
 vars:
   chosen: {type: enum, values: [kick_front_left, kick_front_right, kick_diagonal_left, kick_diagonal_right, kick_lateral_left, kick_lateral_right], default: kick_front_right, doc: "the kick chosen on leaving SeekNet"}
   last_bearing: {type: number, default: 1, doc: "deg: where the ball was last seen on the ground, left positive"}
-  last_distance: {type: number, default: 9, doc: "m: how far the ball was last seen (far at the start and after a kick)"}
+  last_distance: {type: number, default: 0, doc: "m: how far the ball was last seen (near at the start, as the paper's search (Fig. 29); far after a kick)"}
   orbit_pan: {type: number, default: 0, doc: "deg: how far to walk round the ball (to the plan's direction, or the net's bearing)"}
   orbits: {type: number, default: 0, doc: "orbits since the last approach"}
   plan: {type: enum, values: [bearing, far, shoot, orbit, dribble], default: bearing, doc: "what where the robot stands said on leaving SeekNet (bearing: the scan did not tell)"}
@@ -139,10 +139,12 @@ lua: |
       d = SearchNet.net_pan_deg
       if not SearchNet.net_found then return false end
     end
-    local a = math.abs(d)
-    if mode == 'orbit' then return true end
     if mode == 'shoot' then return false end
-    return a > params.front_kick_deg and (mode == 'dribble' or a < params.orbit_up_to_deg)
+    local a = math.abs(d)
+    if mode == 'dribble' then return a > params.front_kick_deg end
+    -- Further round than orbit_up_to_deg: kick to that side instead (0: the paper's Player).
+    if a >= params.orbit_up_to_deg then return false end
+    return mode == 'orbit' or a > params.front_kick_deg
   end
   function should_dribble() return plan_mode() == 'dribble' end
   -- Long enough to walk the ball most of the way to the point in front of the goal.
@@ -174,7 +176,8 @@ states:
       SearchBall: {turn: "last_bearing >= 0 and 1 or -1", first: "last_distance > 1 and 'far' or 'near'"}
     transitions:
       - {to: Approach, when: "Perception.ball_visible", for: 0.1}
-      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}, {set: last_distance, to: "Perception.ball_distance"}]}
+      # (not last_distance: it chose SearchBall's order for this search)
+      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}]}
   Approach:
     activate:
       Inertial: {}

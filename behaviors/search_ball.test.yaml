@@ -2,7 +2,7 @@
 # SearchBall (paper 5.5): three head sweeps with the robot still -- the bottom camera at tilt 0,
 # the top camera at 12 degrees, the bottom camera looking down at 25 -- each from right to
 # left or back; then the robot turns, a whole turn with the top camera, then one with the bottom.
-# A ball likely far (first: far): the top camera first, and the turn after its one sweep.
+# A ball likely far (first: far): the top camera first, then the bottom one, then the turn.
 cases:
   - name: the cameras in order, then the turn
     expect:
@@ -39,7 +39,7 @@ cases:
       - at: 3.05
         state: BodySearch
         active: {Perception: {}, Head: {}, Body: {v: 0, w: -1}}
-  - name: a ball likely far is looked for with the top camera first, and not found there, by turning
+  - name: a ball likely far is looked for with the top camera first, then the bottom one, then by turning
     params: {first: far}
     expect:
       - at: 0.05
@@ -49,5 +49,8 @@ cases:
         state: HeadSearch
         active: {Perception: {camera: top}, Head: {pan_deg: "> 90"}}
       - at: 3.05
+        state: HeadSearch
+        active: {Perception: {camera: bottom}, Head: {tilt_deg: 0}}
+      - at: 6.05
         state: BodySearch
         active: {Perception: {camera: top}, Head: {tilt_deg: 12}, Body: {v: 0, w: 1}}

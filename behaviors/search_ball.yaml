@@ -1,8 +1,8 @@
 # yaml-language-server: $schema=../schemas/behavior.schema.json
 # SearchBall (paper 5.5): scan with the head, bottom camera first, then the top one (the top one
-# first when the ball is likely far: at the start, after a kick); after three sweeps (after the
-# top camera's one when far: a far ball not in it is behind), turn while scanning. It does not
-# look at perception: its parent stops it.
+# first when the ball is likely far: after a kick); after three sweeps (two when
+# far: the one at the feet is left to the turn), turn while scanning. It does not look at
+# perception: its parent stops it.
 component: SearchBall
 rate_hz: 10
 params:
@@ -36,7 +36,7 @@ states:
       Perception: {camera: "camera_at(state_time, params.sweep_s)"}
       Head: {mode: position, pan_deg: "sweep_pan(state_time, params.sweep_s)", tilt_deg: "tilt_at(state_time, params.sweep_s)"}
     transitions:
-      - {to: BodySearch, when: "state_time >= (params.first == 'far' and 1 or 3) * params.sweep_s"}
+      - {to: BodySearch, when: "state_time >= (params.first == 'far' and 2 or 3) * params.sweep_s"}
   BodySearch:
     activate:
       Perception: {camera: "turn_camera(state_time, params.turn_camera_s)"}
