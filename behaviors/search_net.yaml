@@ -65,7 +65,6 @@ lua: |
     if params.goal == 'blue' then return Perception.yellow_goal_visible end
     return Perception.blue_goal_visible
   end
-  function own_x() return params.goal == 'blue' and Perception.yellow_goal_x or Perception.blue_goal_x end
   -- The running mean of the fixes; the heading's by its wrapped difference (poses near +-180).
   function mean(old, new) return old + (new - old) / (fixes + 1) end
   function mean_deg(old, new) return old + ((new - old + 180) % 360 - 180) / (fixes + 1) end
