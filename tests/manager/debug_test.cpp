@@ -182,7 +182,7 @@ TEST(ManagerDebug, CheckAFileWithoutSavingIt) {
   m.cycle();
   const std::string before = m.read_behavior("search_ball.yaml");
   std::string broken = before;
-  const std::string guard = "state_time >= 3 * params.sweep_s";
+  const std::string guard = "state_time >= (params.first == 'far' and 2 or 3) * params.sweep_s";
   broken.replace(broken.find(guard), guard.size(), guard + " +");
   const manager::Answer bad = m.client().post("/api/v1/behaviors/search_ball.yaml/check", broken, "text/yaml");
   EXPECT_EQ(bad.status, 422);
