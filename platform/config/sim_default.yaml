@@ -29,3 +29,21 @@ colours:
   robot_shade: [160, 160, 170]
   team_red: [200, 30, 40]
   team_blue: [30, 60, 200]
+
+# What makes the camera as hard as a real one (platform/sim/camera_realism.hpp); a scenario
+# switches effects with camera_realism: {people: false, ...}. All on, Perception must still meet
+# the targets of SimAccuracy.BallWithEveryCameraEffect; the ball's shaded side and the vignetted
+# corners stay within the gains 0.5..1.3 that calibration/sim.yaml covers.
+camera_realism:
+  shading: {on: true, ball_underside: 0.7, specular: 0.5, shadow: 0.7}
+  vignetting: {on: true, corner_brightness: 0.8}
+  motion_blur: {on: true, exposure_time: 0.006, max_blur_px: 40}
+  drift: {on: true, exposure: 0.08, white_balance: 0.03, period: 40}
+  nets: {on: true, colour: [215, 215, 215], mesh: 0.1}
+  robots: {on: true}
+  people:
+    on: true
+    count: 6
+    speed: 0.3
+    clothes: [[200, 40, 40], [40, 60, 160], [230, 200, 60], [30, 30, 30], [240, 240, 240], [230, 100, 40]]
+    trousers: [[30, 35, 60], [20, 20, 20], [150, 130, 100]]

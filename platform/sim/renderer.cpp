@@ -25,7 +25,11 @@ cv::Scalar yuv(const Rgb& rgb) {
 }  // namespace
 
 Renderer::Renderer(const FieldGeometry& geom, const SimParams& params, std::uint64_t seed)
-    : geom_(geom), params_(params), gain_(params.gain), rng_(seed) {
+    : geom_(geom),
+      params_(params),
+      gain_(params.gain),
+      rng_(seed),
+      drift_(seed, params.realism.exposure_drift, params.realism.white_balance_drift, params.realism.drift_period) {
   const Colours& c = params.colours;
   c_ball_ = yuv(c.ball);
   c_carpet_ = yuv(c.carpet);
@@ -37,8 +41,14 @@ Renderer::Renderer(const FieldGeometry& geom, const SimParams& params, std::uint
   c_shade_ = yuv(c.robot_shade);
   c_red_ = yuv(c.team_red);
   c_blue_ = yuv(c.team_blue);
+  c_net_ = yuv(params.realism.net);
   set_noise_sigma(params.noise_sigma);
-  items_.reserve(64);
+  items_.reserve(64 + geom.nets.size() + 32);
+  if (params_.realism[Realism::People]) make_people(seed);
+}
+
+void Renderer::set_previous_camera(CameraId camera, const Eigen::Isometry3d& world_T_camera, double stamp) {
+  seen_[static_cast<int>(camera) & 1] = {world_T_camera.linear(), stamp, true};
 }
 
 void Renderer::set_noise_sigma(double sigma) {
@@ -163,7 +173,10 @@ void Renderer::draw_ball(const Eigen::Vector2d& ball) {
   const cv::Point pc(static_cast<int>(std::lround((centre.x() - 0.5) * kScale)),
                      static_cast<int>(std::lround((centre.y() - 0.5) * kScale)));
   const cv::Size axes(static_cast<int>(std::lround(ax0 * kScale)), static_cast<int>(std::lround(ax1 * kScale)));
-  cv::ellipse(img_, pc, axes, angle, 0, 360, c_ball_, cv::FILLED, cv::LINE_8, kShift);
+  if (params_.realism[Realism::Shading])
+    draw_shaded_ball(centre, axes, angle, c);
+  else
+    cv::ellipse(img_, pc, axes, angle, 0, 360, c_ball_, cv::FILLED, cv::LINE_8, kShift);
 }
 
 void Renderer::render(const Eigen::Isometry3d& world_T_camera, const CameraIntrinsics& in, const Eigen::Vector2d& ball,
@@ -181,6 +194,8 @@ void Renderer::render(const Eigen::Isometry3d& world_T_camera, const CameraIntri
   };
   ground(geom_.carpet, c_carpet_);
   for (const GroundQuad& q : geom_.lines) ground(q, c_line_);
+  const CameraRealism& fx = params_.realism;
+  if (fx[Realism::Shading]) draw_ball_shadow(ball);
 
   // Upright things, far to near.
   items_.clear();
@@ -193,6 +208,11 @@ void Renderer::render(const Eigen::Isometry3d& world_T_camera, const CameraIntri
   for (std::size_t i = 0; i < bodies.size() && items_.size() < items_.capacity(); ++i)
     if (i != skip) items_.push_back({(bodies[i].pose.head<2>() - cam).norm(), 2, static_cast<int>(i)});
   items_.push_back({(ball - cam).norm(), 3, 0});
+  if (fx[Realism::Nets])
+    for (std::size_t i = 0; i < geom_.nets.size(); ++i)
+      items_.push_back({((geom_.nets[i].a + geom_.nets[i].b) / 2 - cam).norm() + 0.1, 5, static_cast<int>(i)});
+  for (std::size_t i = 0; i < people_.size(); ++i)
+    items_.push_back({(person_position(people_[i], out.stamp) - cam).norm(), 4, static_cast<int>(i)});
   std::sort(items_.begin(), items_.end(), [](const Item& x, const Item& y) { return x.dist > y.dist; });
   for (const Item& it : items_) {
     switch (it.kind) {
@@ -207,13 +227,39 @@ void Renderer::render(const Eigen::Isometry3d& world_T_camera, const CameraIntri
         break;
       }
       case 2:
-        draw_body(bodies[it.index]);
+        if (fx[Realism::Robots] && !bodies[it.index].fallen)
+          draw_nao(bodies[it.index]);
+        else
+          draw_body(bodies[it.index]);
+        break;
+      case 4:
+        draw_person(people_[it.index], out.stamp);
+        break;
+      case 5:
+        draw_net(geom_.nets[it.index]);
         break;
       default:
         draw_ball(ball);
     }
   }
+  blur(out);
+  if (fx[Realism::Vignetting] && vignette_.size() != static_cast<std::size_t>(in.width) * in.height)
+    vignetting_map(in.width, in.height, fx.corner_brightness, vignette_);
   pack(out);
+}
+
+void Renderer::blur(const Frame& out) {
+  SeenCamera& seen = seen_[static_cast<int>(out.camera) & 1];
+  blur_px_.setZero();
+  // A camera's previous frame more than a few frames ago says nothing about its turn now.
+  if (params_.realism[Realism::MotionBlur] && seen.valid && out.stamp > seen.stamp && out.stamp - seen.stamp < 0.2) {
+    const Eigen::Vector3d w = angular_velocity(seen.world_R_camera, rot_.transpose(), out.stamp - seen.stamp);
+    const double t = params_.realism.exposure_time, cap = params_.realism.max_blur_px;
+    // A turn about the camera's y axis (down) sweeps the image along x, one about x along y.
+    blur_px_ = Eigen::Vector2d(std::min(std::abs(w.y()) * fx_ * t, cap), std::min(std::abs(w.x()) * fy_ * t, cap));
+    blur_.apply(img_, blur_px_.x(), blur_px_.y());
+  }
+  seen = {rot_.transpose(), out.stamp, true};
 }
 
 void Renderer::pack(Frame& out) {
@@ -223,7 +269,23 @@ void Renderer::pack(Frame& out) {
   const std::size_t pairs = out.yuyv.size() / 4;
   const std::uint8_t* s = img_.ptr<std::uint8_t>(0);  // continuous: created by us
   std::uint8_t* d = out.yuyv.data();
-  if (gain_ == 1.0) {
+  const CameraRealism& fx = params_.realism;
+  if (fx[Realism::Vignetting] || fx[Realism::Drift]) {
+    // Light times the pixel's vignetting and the run's exposure (Y, and U, V around 128 alike, as
+    // a scaled RGB), then the white balance's tint in proportion to the luminance.
+    const bool drift = fx[Realism::Drift], vig = fx[Realism::Vignetting] && vignette_.size() == pairs * 2;
+    const float g = static_cast<float>(gain_ * (drift ? drift_.exposure(out.stamp) : 1.0));
+    const float tu = drift ? static_cast<float>(drift_.u(out.stamp)) : 0.0f, tv = drift ? static_cast<float>(drift_.v(out.stamp)) : 0.0f;
+    auto byte = [](float x) { return static_cast<std::uint8_t>(std::min(std::max(x, 0.0f), 255.0f)); };
+    for (std::size_t i = 0; i < pairs; ++i, s += 6, d += 4) {
+      const float f0 = vig ? g * vignette_[2 * i] : g, f1 = vig ? g * vignette_[2 * i + 1] : g, fm = 0.5f * (f0 + f1);
+      const float y0 = s[0] * f0, y1 = s[3] * f1, ym = 0.5f * (y0 + y1);
+      d[0] = byte(y0 + 0.5f);
+      d[1] = byte(128.5f + (0.5f * (s[1] + s[4]) - 128.0f) * fm + tu * ym);
+      d[2] = byte(y1 + 0.5f);
+      d[3] = byte(128.5f + (0.5f * (s[2] + s[5]) - 128.0f) * fm + tv * ym);
+    }
+  } else if (gain_ == 1.0) {
     for (std::size_t i = 0; i < pairs; ++i, s += 6, d += 4) {
       d[0] = s[0];
       d[1] = static_cast<std::uint8_t>((s[1] + s[4] + 1) >> 1);

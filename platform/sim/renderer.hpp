@@ -1,7 +1,11 @@
 // Renders what a camera sees of the simulated field, straight into YUV422 (YUYV).
 // Shapes are drawn in YUV colours into a 3-channel image with OpenCV's convex-polygon and
 // ellipse fills (painter's order, far to near), then packed to YUYV with gain and noise.
-// All buffers are allocated once; a frame costs no heap allocation.
+// The sim config's camera_realism effects (camera_realism.hpp) add the shaded ball, nets, Naos
+// and people (renderer_figures.cpp) and blur, vignetting and drift (image_effects.hpp); they
+// read the frame's stamp and camera (set before render) for the drift, the walkers and the
+// camera's turn since its last frame. All buffers are allocated once; a frame costs no heap
+// allocation.
 #pragma once
 
 #include <Eigen/Eigenvalues>
@@ -14,6 +18,7 @@
 #include "platform/sim/sim_params.hpp"
 #include "platform/robot.hpp"
 #include "platform/sim/field_geometry.hpp"
+#include "platform/sim/image_effects.hpp"
 #include "platform/sim/rng.hpp"
 #include "platform/sim/world.hpp"
 
@@ -28,16 +33,29 @@ class Renderer {
   void render(const Eigen::Isometry3d& world_T_camera, const CameraIntrinsics& in, const Eigen::Vector2d& ball,
               const std::vector<Body>& bodies, std::size_t skip, Frame& out);
 
-  // The last image before noise and gain, channels (Y, U, V): for tests and debugging.
-
   void set_noise_sigma(double sigma);
+  // As if `camera` had been at world_T_camera at `stamp`: the next frame of it is blurred by the
+  // turn since (for single frames rendered out of a run, e.g. the accuracy tests).
+  void set_previous_camera(CameraId camera, const Eigen::Isometry3d& world_T_camera, double stamp);
+  // The last frame's motion blur, pixels along x and y.
+  Eigen::Vector2d blur_px() const { return blur_px_; }
+  const CameraRealism& realism() const { return params_.realism; }
   void set_gain(double gain) { gain_ = gain; }
 
  private:
   struct Item {
     double dist;
-    int kind;  // 0 post, 1 crossbar, 2 body, 3 ball
+    int kind;  // 0 post, 1 crossbar, 2 body, 3 ball, 4 person, 5 net
     int index;
+  };
+  struct Person {
+    double s0, speed, offset;  // place along the path around the carpet, m/s, metres beyond it
+    cv::Scalar shirt, trousers;
+  };
+  struct SeenCamera {
+    Eigen::Matrix3d world_R_camera = Eigen::Matrix3d::Identity();
+    double stamp = 0.0;
+    bool valid = false;
   };
 
   void setup_camera(const Eigen::Isometry3d& world_T_camera, const CameraIntrinsics& in);
@@ -47,6 +65,17 @@ class Renderer {
   void draw_crossbar(const GoalShape& g, const cv::Scalar& colour);
   void draw_body(const Body& b);
   void draw_ball(const Eigen::Vector2d& ball);
+  // renderer_figures.cpp: the camera_realism shapes.
+  void draw_box(const Eigen::Vector2d& o, const Eigen::Vector2d& fwd, double hd, double hw, double z0, double z1,
+                const cv::Scalar& lit, const cv::Scalar& shade);
+  void draw_nao(const Body& b);
+  Eigen::Vector2d person_position(const Person& p, double t) const;
+  void draw_person(const Person& p, double t);
+  void draw_net(const Segment& s);
+  void draw_ball_shadow(const Eigen::Vector2d& ball);
+  void draw_shaded_ball(const Eigen::Vector2d& centre, const cv::Size& axes, double angle, const Eigen::Vector3d& c);
+  void make_people(std::uint64_t seed);
+  void blur(const Frame& out);
   void pack(Frame& out);
 
   const FieldGeometry& geom_;
@@ -58,6 +87,13 @@ class Renderer {
   double gain_ = 1.0;
   Rng rng_;
   std::vector<Item> items_;
+  std::vector<Person> people_;
+  cv::Scalar c_net_;
+  MotionBlur blur_;
+  Eigen::Vector2d blur_px_ = Eigen::Vector2d::Zero();
+  std::array<SeenCamera, 2> seen_;
+  std::vector<float> vignette_;  // per pixel; empty: off
+  Drift drift_;
 
   // Per-frame camera state.
   Eigen::Matrix3d rot_;  // camera_R_world

@@ -27,7 +27,7 @@ Result<Scenario> parse_scenario(const std::string& text, const std::string& file
   if (!root) return r.result(Scenario{});
   Scenario s;
   s.file = file;
-  r.check_keys(root, {"seed", "duration", "robot", "ball", "events", "robot_config", "field_config", "sim_config", "camera_settings", "game"});
+  r.check_keys(root, {"seed", "duration", "robot", "ball", "events", "robot_config", "field_config", "sim_config", "camera_settings", "game", "camera_realism"});
   if (const YAML::Node seed = root["seed"]) {
     std::int64_t v = 0;
     const NumberProblem p = is_plain(seed) ? read_integer(seed.Scalar(), v) : NumberProblem::NotANumber;
@@ -96,6 +96,7 @@ Result<Scenario> parse_scenario(const std::string& text, const std::string& file
     }
   }
   std::stable_sort(s.events.begin(), s.events.end(), [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.t < b.t; });
+  if (root["camera_realism"]) s.camera_realism = read_realism_switches(r, root["camera_realism"]);
   if (root["game"]) s.game = read_game_script(r, root["game"]);
   s.robot_config = root["robot_config"] ? resolve(file, r.string(root, "robot_config")) : default_robot_config_path();
   s.field_config = root["field_config"] ? resolve(file, r.string(root, "field_config")) : default_field_config_path();

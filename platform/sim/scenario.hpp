@@ -13,6 +13,7 @@
 //   field_config: ../config/field_spl2009.yaml
 //   sim_config: ../config/sim_default.yaml
 //   camera_settings: cameras.yaml           # optional: the cameras' settings at start (camera_settings_file.hpp)
+//   camera_realism: {people: false, motion_blur: false}   # switches the camera effects (camera_realism.hpp)
 //   game: {ready_s: 45, events: [{t: 30, penalise: {penalty: pushing}}]}  # see game_script.hpp
 //
 // Errors come back as "file:line:col: error: ..." and include unknown keys (typos).
@@ -25,6 +26,7 @@
 #include <vector>
 
 #include "engine/files/result.hpp"
+#include "platform/sim/camera_realism.hpp"
 #include "platform/sim/game_script.hpp"
 #include "platform/sim/world.hpp"
 
@@ -53,6 +55,7 @@ struct Scenario {
   std::vector<ScenarioEvent> events;  // sorted by time (stable: same-time events keep file order)
   std::string robot_config, field_config, sim_config;  // absolute or resolved paths
   std::string camera_settings;  // resolved path; empty: the default (neutral) settings
+  RealismSwitches camera_realism;  // overrides the sim config's effects (camera_realism.hpp)
   std::optional<GameScript> game;  // a game against the simulated GameController
 };
 

@@ -13,7 +13,7 @@ Result<SimParams> parse_sim_params(const std::string& text, const std::string& f
   const YAML::Node root = r.parse_map(text, "sim config must be a map");
   if (!root) return r.result(SimParams{});
   SimParams c;
-  r.check_keys(root, {"physics_dt", "pose_sample_period", "image", "colours"});
+  r.check_keys(root, {"physics_dt", "pose_sample_period", "image", "colours", "camera_realism"});
   c.physics_dt = r.number(root, "physics_dt");
   if (r.has_number(root, "physics_dt") && (c.physics_dt <= 0 || c.physics_dt > 0.05))
     r.error(root["physics_dt"], "physics_dt must be in (0, 0.05] s");
@@ -51,6 +51,7 @@ Result<SimParams> parse_sim_params(const std::string& text, const std::string& f
   k.robot_shade = rgb("robot_shade");
   k.team_red = rgb("team_red");
   k.team_blue = rgb("team_blue");
+  if (root["camera_realism"]) read_camera_realism(r, root["camera_realism"], c.realism);
   return r.result(std::move(c));
 }
 

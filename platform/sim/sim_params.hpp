@@ -7,6 +7,7 @@
 #include "engine/files/result.hpp"
 #include "platform/field_config.hpp"
 #include "platform/robot_config.hpp"
+#include "platform/sim/camera_realism.hpp"
 #include "platform/yuv.hpp"
 
 namespace activa::platform {
@@ -21,6 +22,7 @@ struct SimParams {
   double noise_sigma = 0.0;
   double gain = 1.0;
   Colours colours;
+  CameraRealism realism;  // all off unless the config says (camera_realism.hpp)
 };
 
 struct SimSetup {

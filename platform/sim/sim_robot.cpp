@@ -410,11 +410,11 @@ void SimRobot::update_camera() {
   if (now + 1e-9 < next_frame_) return;
   const double period = 1.0 / cfg_.fps;
   while (next_frame_ <= now + 1e-9) next_frame_ += period;
+  frame_.stamp = now;  // before render: its drift, walkers and motion blur read them
+  frame_.camera = camera_;
   renderer_.render(world_T_camera(camera_), cfg_.camera(camera_).intrinsics, world_.ball().pos, world_.bodies(), body_,
                    frame_);
   effects_[static_cast<int>(camera_)].apply(frame_);
-  frame_.stamp = now;
-  frame_.camera = camera_;
   frame_.seq = ++seq_counter_;
   frame_valid_ = true;
 }

@@ -23,6 +23,7 @@ Result<std::unique_ptr<Simulator>> Simulator::from_scenario(const Scenario& sc) 
   auto setup = load_sim_setup(sc.robot_config, sc.field_config, sc.sim_config);
   out.diagnostics = setup.diagnostics;
   if (!setup.ok()) return out;
+  setup.value->sim.realism.apply(sc.camera_realism);
   std::optional<CameraSettingsFile> cameras;
   if (!sc.camera_settings.empty()) {
     auto loaded = load_camera_settings(sc.camera_settings);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <cstdlib>
 #include <random>
 
 #include "platform/sim/simulator.hpp"
@@ -36,16 +37,33 @@ class SimAccuracy : public ::testing::Test {
 
   // Renders what camera `cam` sees with the robot at `pose` (x, y, theta) and the head at
   // (yaw, pitch), lighting gain `gain`.
+  // At time `stamp` (the camera effects' drift and walking people), the head turning at
+  // `yaw_rate` rad/s (motion blur; 0: a still camera).
   const Frame& render(const Eigen::Vector3d& pose, double yaw, double pitch, CameraId cam, double gain,
-                      const Eigen::Vector2d& ball) {
+                      const Eigen::Vector2d& ball, double stamp = 0, double yaw_rate = 0) {
     auto& robot = sim->robot();
     robot.set_pose(pose);
+    if (yaw_rate != 0) {
+      robot.set_head_angles(yaw - yaw_rate / 30, pitch);
+      robot.renderer().set_previous_camera(cam, robot.world_T_camera(cam), stamp - 1 / 30.0);
+    }
     robot.set_head_angles(yaw, pitch);
     sim->world().place_ball(ball, Eigen::Vector2d::Zero());
     robot.renderer().set_gain(gain);
+    frame.stamp = stamp;
+    frame.camera = cam;
     robot.renderer().render(robot.world_T_camera(cam), robot.intrinsics(cam), ball, sim->world().bodies(), 0, frame);
     return frame;
   }
+
+  struct BallStats {
+    int frames = 0, qualifying = 0, found = 0, false_frames = 0, ground_n = 0;
+    double ground_mean = 0, ground_p95 = 0;
+  };
+  // Seeded random scenes until `want` frames show the ball at least half in view, >= 8 px and not
+  // behind a robot; `moving`: each frame a little later in a run (drift, people walking) and
+  // the head turning in 4 of 10 (motion blur).
+  BallStats ball_trial(std::uint32_t seed, int want, bool moving);
 
   std::unique_ptr<Simulator> sim;
   Vision vision;
@@ -85,8 +103,8 @@ Eigen::Vector2d to_robot(const Eigen::Vector3d& pose, const Eigen::Vector2d& p) 
   return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
 }
 
-TEST_F(SimAccuracy, BallOnSeededNoisyFrames) {
-  std::mt19937 rng(2009);
+SimAccuracy::BallStats SimAccuracy::ball_trial(std::uint32_t seed, int want, bool moving) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> U(0, 1);
   auto uni = [&](double a, double b) { return a + (b - a) * U(rng); };
   const double r = kBallRadius;
@@ -94,7 +112,7 @@ TEST_F(SimAccuracy, BallOnSeededNoisyFrames) {
   double ground_sum = 0, ground_max = 0;
   std::vector<double> ground_errs;
   std::vector<std::string> misses;
-  while (qualifying < 500) {
+  while (qualifying < want) {
     const Eigen::Vector3d pose(uni(-2.5, 2.5), uni(-1.8, 1.8), uni(-std::numbers::pi, std::numbers::pi));
     const CameraId cam = U(rng) < 0.5 ? CameraId::Top : CameraId::Bottom;
     const double yaw = uni(-0.8, 0.8), pitch = uni(-0.2, 0.45), gain = uni(0.8, 1.2);
@@ -109,7 +127,8 @@ TEST_F(SimAccuracy, BallOnSeededNoisyFrames) {
     ball.x() = std::clamp(ball.x(), -2.8, 2.8);
     ball.y() = std::clamp(ball.y(), -1.9, 1.9);
     if ((ball - pose.head<2>()).norm() < 0.12) continue;  // inside the robot's own feet
-    const Frame& f = render(pose, yaw, pitch, cam, gain, ball);
+    const double stamp = moving ? frames * 0.37 : 0.0, rate = moving && U(rng) < 0.4 ? uni(-1.5, 1.5) : 0.0;
+    const Frame& f = render(pose, yaw, pitch, cam, gain, ball, stamp, rate);
     ++frames;
     const auto& robot = sim->robot();
     const PinholeCamera pc = PinholeCamera::from(robot.intrinsics(cam), f.width, f.height);
@@ -164,10 +183,30 @@ TEST_F(SimAccuracy, BallOnSeededNoisyFrames) {
             << ground_n << " balls: mean " << 100 * ground_sum / std::max(ground_n, 1) << " %, 95th pct "
             << 100 * p95 << " %, max " << 100 * ground_max << " % of the distance\n";
   for (std::size_t i = 0; i < misses.size() && i < 10; ++i) std::cout << "  " << misses[i] << "\n";
-  EXPECT_GE(found, 0.98 * qualifying);
-  EXPECT_LE(false_frames, 0.01 * frames);
-  EXPECT_LE(ground_sum / std::max(ground_n, 1), 0.05);
-  EXPECT_LE(p95, 0.05);
+  return {frames, qualifying, found, false_frames, ground_n, ground_sum / std::max(ground_n, 1), p95};
+}
+
+TEST_F(SimAccuracy, BallOnSeededNoisyFrames) {
+  const BallStats b = ball_trial(2009, 500, false);
+  EXPECT_GE(b.found, 0.98 * b.qualifying);
+  EXPECT_LE(b.false_frames, 0.01 * b.frames);
+  EXPECT_LE(b.ground_mean, 0.05);
+  EXPECT_LE(b.ground_p95, 0.05);
+}
+
+// Issue 18's targets with every camera effect on (shaded ball, vignetting, motion blur, drift,
+// nets, Naos, people): recall >= 97 %, false balls <= 0.5 % of frames, ground error <= 5 % within
+// 3 m. 250 balls here; the measurement reported is over 1000:
+//   ACTIVA_SIM_BALLS=1000 build/tests/activa_perception_tests --gtest_filter=SimAccuracy.BallWithEveryCameraEffect
+TEST_F(SimAccuracy, BallWithEveryCameraEffect) {
+  for (std::size_t i = 0; i < platform::kRealismNames.size(); ++i)
+    ASSERT_TRUE(sim->robot().renderer().realism().on[i]) << platform::kRealismNames[i] << " is off in the sim config";
+  const char* n = std::getenv("ACTIVA_SIM_BALLS");
+  const BallStats b = ball_trial(1809, n ? std::max(std::atoi(n), 1) : 250, true);
+  EXPECT_GE(b.found, 0.97 * b.qualifying);
+  EXPECT_LE(b.false_frames, 0.005 * b.frames);
+  EXPECT_LE(b.ground_mean, 0.05);
+  EXPECT_LE(b.ground_p95, 0.05);
 }
 
 TEST_F(SimAccuracy, RobotPoseFromAGoalWithBothPosts) {

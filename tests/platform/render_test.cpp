@@ -11,6 +11,15 @@ namespace {
 using namespace testing;
 
 
+// The flat camera these exact-pixel tests are about: no noise, no camera_realism effects
+// (those have their own tests, camera_realism_test.cpp).
+std::unique_ptr<sim::Simulator> flat_sim(std::uint64_t seed = 1, bool noise = false) {
+  SimSetup s = default_setup();
+  if (!noise) s.sim.noise_sigma = 0.0;
+  s.sim.realism.on.fill(false);
+  return std::make_unique<sim::Simulator>(s, seed);
+}
+
 Yuv pixel(const Frame& f, int col, int row) {
   const std::size_t i = (static_cast<std::size_t>(row) * f.width + (col & ~1)) * 2;
   return Yuv{f.yuyv[i + (col & 1 ? 2 : 0)], f.yuyv[i + 1], f.yuyv[i + 3]};
@@ -34,7 +43,7 @@ Eigen::Vector2d centroid(const Frame& f, const Yuv& c, int& count) {
 }
 
 TEST(Render, FrameIs640x480Yuyv) {
-  auto sim = make_sim();
+  auto sim = flat_sim();
   run(*sim, 0.05);
   const Frame* f = sim->robot().latest_frame();
   ASSERT_NE(f, nullptr);
@@ -46,7 +55,7 @@ TEST(Render, FrameIs640x480Yuyv) {
 TEST(Render, BallAppearsWhereTheProjectionSaysWithin1Px) {
   const double positions[][2] = {{0.6, 0.1}, {1.0, -0.2}, {0.45, 0.0}, {2.0, 0.3}};
   for (const auto& p : positions) {
-    auto sim = make_sim();
+    auto sim = flat_sim();
     sim->robot().set_pose(Eigen::Vector3d(0, 0, 0));
     // Look at the ball with the bottom camera (mounted 40 deg down), so all of it is in view.
     const double cam_h = sim->robot().camera_pose(CameraId::Bottom).translation().z();
@@ -73,7 +82,7 @@ TEST(Render, BallAppearsWhereTheProjectionSaysWithin1Px) {
 }
 
 TEST(Render, GoalPostsHaveTheirColours) {
-  auto sim = make_sim();
+  auto sim = flat_sim();
   // Stand 2 m in front of the sky-blue goal (+x) looking at it with the top camera.
   sim->robot().set_pose(Eigen::Vector3d(1.0, 0, 0));
   sim->robot().set_head_angles(0.0, 0.0);
@@ -101,7 +110,7 @@ TEST(Render, GoalPostsHaveTheirColours) {
 }
 
 TEST(Render, OtherRobotsAreDrawn) {
-  auto sim = make_sim();
+  auto sim = flat_sim();
   sim->robot().set_pose(Eigen::Vector3d(0, 0, 0));
   sim->robot().set_head_angles(0.0, 0.0);
   sim->robot().select_camera(CameraId::Top);
@@ -116,16 +125,16 @@ TEST(Render, OtherRobotsAreDrawn) {
 }
 
 TEST(Render, NoiseIsSeededAndGainDarkens) {
-  auto a = make_sim(7, true), b = make_sim(7, true);
+  auto a = flat_sim(7, true), b = flat_sim(7, true);
   run(*a, 0.1);
   run(*b, 0.1);
   ASSERT_NE(a->robot().latest_frame(), nullptr);
   EXPECT_EQ(a->robot().latest_frame()->yuyv, b->robot().latest_frame()->yuyv);
-  auto clean = make_sim(7, false);
+  auto clean = flat_sim(7, false);
   run(*clean, 0.1);
   EXPECT_NE(a->robot().latest_frame()->yuyv, clean->robot().latest_frame()->yuyv);
 
-  auto dark = make_sim(7, false);
+  auto dark = flat_sim(7, false);
   dark->robot().renderer().set_gain(0.5);
   run(*dark, 0.1);
   long sum_dark = 0, sum_clean = 0;
