@@ -43,7 +43,8 @@ void BM_PerceptionWorstFrameOf120s(benchmark::State& state) {
     wall.reserve(3600);
     cpu.reserve(3600);
     std::uint64_t seq = 0;
-    std::size_t worst = 0;
+    std::size_t worst = 0, worst_cpu = 0;
+    platform::Frame worst_frame;
     for (int i = 0; i < 12000; ++i) {  // 120 s in 10 ms steps
       const double t = i * 0.01;
       // The head scans +-1 rad at 0.25 Hz (up to 1.6 rad/s: blurred frames), the body turns slowly.
@@ -62,8 +63,21 @@ void BM_PerceptionWorstFrameOf120s(benchmark::State& state) {
       wall.push_back(std::chrono::duration<double, std::micro>(w1 - w0).count());
       cpu.push_back(c1 - c0);
       if (wall.back() >= wall[worst]) worst = wall.size() - 1;
+      if (cpu.back() >= cpu[worst_cpu]) {
+        worst_cpu = cpu.size() - 1;
+        worst_frame = *f;
+      }
+    }
+    // The costliest frame again, 20 times: if its best is near the median, the peak was the
+    // machine (preemption, a stolen slice, a page fault), not what the frame shows.
+    double again = 1e18;
+    for (int k = 0; k < 20; ++k) {
+      const double c0 = thread_cpu_us();
+      benchmark::DoNotOptimize(vision.process(worst_frame, perception::Stimulus::Ball));
+      again = std::min(again, thread_cpu_us() - c0);
     }
     state.ResumeTiming();
+    state.counters["worst_cpu_frame_again_us"] = again;
     auto median = [](std::vector<double> v) {
       std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
       return v[v.size() / 2];
@@ -76,6 +90,7 @@ void BM_PerceptionWorstFrameOf120s(benchmark::State& state) {
     state.counters["cpu_max_after_first_us"] = *std::max_element(cpu.begin() + 1, cpu.end());
     state.counters["first_frame_cpu_us"] = cpu.front();
     state.counters["worst_wall_frame"] = static_cast<double>(worst);
+    state.counters["worst_cpu_frame"] = static_cast<double>(worst_cpu);
   }
 }
 BENCHMARK(BM_PerceptionWorstFrameOf120s)->Iterations(1)->Unit(benchmark::kSecond);

@@ -16,8 +16,12 @@ SimSetup setup() {
 }
 
 // A typical view: the top camera looking over the field at a goal, a robot and the ball in view.
+// Arg 0: every camera_realism effect of the sim config on, the head still; 1: the same while the
+// head turns at 2 rad/s (motion blur); 2: every effect off (the flat renderer).
 void BM_RenderFrame(benchmark::State& state) {
-  sim::Simulator sim(setup(), 1);
+  SimSetup s = setup();
+  if (state.range(0) == 2) s.sim.realism.on.fill(false);
+  sim::Simulator sim(s, 1);
   sim.robot().set_pose(Eigen::Vector3d(0.5, 0.2, 0.1));
   sim.add_robot(Eigen::Vector3d(2.0, 0.4, 3.0), sim::Team::Blue);
   sim.world().place_ball(Eigen::Vector2d(1.5, 0.1), Eigen::Vector2d::Zero());
@@ -26,13 +30,18 @@ void BM_RenderFrame(benchmark::State& state) {
   const Eigen::Isometry3d cam = r.world_T_camera(CameraId::Top);
   const CameraIntrinsics in = r.intrinsics(CameraId::Top);
   Frame frame;
+  frame.camera = CameraId::Top;
+  frame.stamp = 1.0;
+  r.set_head_angles(-2.0 / 30, 0.15);
+  const Eigen::Isometry3d before = r.world_T_camera(CameraId::Top);
   for (auto _ : state) {
+    if (state.range(0) == 1) r.renderer().set_previous_camera(CameraId::Top, before, frame.stamp - 1 / 30.0);
     r.renderer().render(cam, in, sim.world().ball().pos, sim.world().bodies(), 0, frame);
     benchmark::DoNotOptimize(frame.yuyv.data());
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderFrame)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // What changed camera settings add to a 640x480 frame (platform/sim/camera_effect.hpp): every
 // setting off its default, so every step of the pass runs (the defaults cost nothing).

@@ -7,6 +7,11 @@
 #include "platform/sim/rng.hpp"
 
 namespace activa::platform::sim {
+namespace {
+// 2^16 / n: a window's mean by a multiply (a division per byte doubled the blur's cost). Exact
+// enough: sums are at most 255 x 200 < 2^16, so the product stays under 2^32.
+std::uint32_t reciprocal(int n) { return (1u << 16) / static_cast<std::uint32_t>(n); }
+}  // namespace
 
 void MotionBlur::apply(cv::Mat& img, double len_x, double len_y) {
   const int lx = static_cast<int>(std::lround(len_x)), ly = static_cast<int>(std::lround(len_y));
@@ -37,7 +42,8 @@ void MotionBlur::along_x(cv::Mat& img, int len) {
         for (int c = 0; c < 3; ++c) sum[c] -= s[3 * (x - before - 1) + c];
         --n;
       }
-      for (int c = 0; c < 3; ++c) d[3 * x + c] = static_cast<std::uint8_t>((sum[c] + n / 2) / n);
+      const std::uint32_t inv = reciprocal(n);
+      for (int c = 0; c < 3; ++c) d[3 * x + c] = static_cast<std::uint8_t>((static_cast<std::uint32_t>(sum[c]) * inv + 0x8000u) >> 16);
     }
   }
 }
@@ -56,7 +62,8 @@ void MotionBlur::along_y(cv::Mat& img, int len) {
     if (y + after < h) add(y + after, 1);
     if (y - before - 1 >= 0) add(y - before - 1, -1);
     std::uint8_t* d = img.ptr<std::uint8_t>(y);
-    for (int i = 0; i < row; ++i) d[i] = static_cast<std::uint8_t>((sum_[i] + n / 2) / n);
+    const std::uint32_t inv = reciprocal(n);
+    for (int i = 0; i < row; ++i) d[i] = static_cast<std::uint8_t>((static_cast<std::uint32_t>(sum_[i]) * inv + 0x8000u) >> 16);
   }
 }
 
