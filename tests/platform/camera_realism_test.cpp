@@ -2,6 +2,9 @@
 // says where it should, is off when switched off, and the scenario switches them.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "platform/kinematics.hpp"
 #include "platform/sim/image_effects.hpp"
 #include "platform/sim/renderer.hpp"
@@ -52,6 +55,34 @@ TEST(CameraRealism, ScenarioSwitchesEffectsAndRefusesUnknownOnes) {
   ASSERT_FALSE(bad);
   EXPECT_NE(bad.message().find("s.yaml:1:18: error: unknown key 'peeple'"), std::string::npos) << bad.message();
   EXPECT_NE(bad.message().find("nets"), std::string::npos) << bad.message();
+}
+
+TEST(CameraRealism, TheScenarioSwitchesReachTheSimulatorsCamera) {
+  auto sc = parse_scenario("camera_realism: {people: false, motion_blur: false}\n", "s.yaml");
+  ASSERT_TRUE(sc) << sc.message();
+  auto made = sim::Simulator::from_scenario(*sc.value);
+  ASSERT_TRUE(made) << made.message();
+  const CameraRealism& r = (*made.value)->robot().renderer().realism();
+  EXPECT_FALSE(r[Realism::People]);
+  EXPECT_FALSE(r[Realism::MotionBlur]);
+  EXPECT_TRUE(r[Realism::Shading]);  // the sim config's
+}
+
+TEST(CameraRealism, SimConfigErrorsSayWhere) {
+  std::ifstream in(default_sim_params_path());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto swap = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  swap("corner_brightness: 0.8", "corner_brightness: 2.0");
+  swap("robots: {on: true}", "robots: {on: true, legs: 3}");
+  const auto r = parse_sim_params(text, "sim.yaml");
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.message().find("corner_brightness must be in"), std::string::npos) << r.message();
+  EXPECT_NE(r.message().find("unknown key 'legs' in robots"), std::string::npos) << r.message();
+  EXPECT_NE(r.message().find("sim.yaml:"), std::string::npos) << r.message();
 }
 
 TEST(CameraRealism, SwitchedOffEffectsLeaveTheFlatImage) {
