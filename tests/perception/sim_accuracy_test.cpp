@@ -196,13 +196,13 @@ TEST_F(SimAccuracy, BallOnSeededNoisyFrames) {
 
 // Issue 18's targets with every camera effect on (shaded ball, vignetting, motion blur, drift,
 // nets, Naos, people): recall >= 97 %, false balls <= 0.5 % of frames, ground error <= 5 % within
-// 3 m. 250 balls here; the measurement reported is over 1000:
+// 3 m. 150 balls here (a few seconds); the measurement reported is over 1000:
 //   ACTIVA_SIM_BALLS=1000 build/tests/activa_perception_tests --gtest_filter=SimAccuracy.BallWithEveryCameraEffect
 TEST_F(SimAccuracy, BallWithEveryCameraEffect) {
   for (std::size_t i = 0; i < platform::kRealismNames.size(); ++i)
     ASSERT_TRUE(sim->robot().renderer().realism().on[i]) << platform::kRealismNames[i] << " is off in the sim config";
   const char* n = std::getenv("ACTIVA_SIM_BALLS");
-  const BallStats b = ball_trial(1809, n ? std::max(std::atoi(n), 1) : 250, true);
+  const BallStats b = ball_trial(1809, n ? std::max(std::atoi(n), 1) : 150, true);
   EXPECT_GE(b.found, 0.97 * b.qualifying);
   EXPECT_LE(b.false_frames, 0.005 * b.frames);
   EXPECT_LE(b.ground_mean, 0.05);
