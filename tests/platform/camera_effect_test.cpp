@@ -58,6 +58,8 @@ TEST(CameraEffect, TheDefaultsChangeNothing) {
   run(*sim, 0.3);
   const Frame plain = *r.latest_frame();
   Frame rendered;
+  rendered.stamp = plain.stamp;  // the same moment: the renderer's drift and walkers read it
+  rendered.camera = plain.camera;
   r.renderer().render(r.world_T_camera(CameraId::Bottom), r.intrinsics(CameraId::Bottom), sim->world().ball().pos,
                       sim->world().bodies(), 0, rendered);
   EXPECT_EQ(plain.yuyv, rendered.yuyv);
