@@ -6,6 +6,9 @@
 # nearest direction inside it, and a ball near the goal line outside the posts, where the gap
 # seen from the ball is too narrow to hit, is walked through towards the front of the goal. A
 # scan that saw neither leaves the choice to the net's bearing, as before.
+# With teammates (Team: the team's messages), the one who would reach the ball sooner goes for
+# it; the others stand and watch the ball (Support) until it is theirs again. Alone, Team has no
+# teammates and nothing changes.
 component: Player
 rate_hz: 10
 params:
@@ -174,7 +177,9 @@ states:
       Inertial: {}
       Perception: {stimulus: ball}
       SearchBall: {turn: "last_bearing >= 0 and 1 or -1", first: "last_distance > 1 and 'far' or 'near'"}
+      Team: {chasing: false}
     transitions:
+      - {to: Support, when: "Team.mate_has_ball", for: 0.5}
       - {to: Approach, when: "Perception.ball_visible", for: 0.1}
       # (not last_distance: it chose SearchBall's order for this search)
       - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}]}
@@ -183,8 +188,10 @@ states:
       Inertial: {}
       Perception: {stimulus: ball}
       FollowBall: {}
+      Team: {chasing: true}
     on_enter: [{set: orbits, to: 0}]
     transitions:
+      - {to: Support, when: "Team.mate_has_ball", for: 0.5}
       - {to: LookForBall, when: "Perception.ball_age > params.lost_after_s"}
       - {to: SeekNet, when: "ball_placed() and Perception.ball_distance < params.kick_distance_m"}
       - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}, {set: last_distance, to: "Perception.ball_distance"}]}
@@ -192,6 +199,7 @@ states:
     activate:
       Inertial: {}
       SearchNet: {goal: "params.goal"}
+      Team: {chasing: true}
     transitions:
       - {to: Orbit, when: "SearchNet.complete and Perception.ball_visible and should_orbit()",
          do: [{set: orbit_pan, to: "orbit_deg()"}, {set: plan, to: "plan_mode()"}]}
@@ -208,6 +216,7 @@ states:
       Perception: {stimulus: ball}
       FaceBall: {}
       Orbit: {direction: "orbit_pan > 0 and 1 or -1", radius_m: 0.25}
+      Team: {chasing: true}
     on_enter: [{set: orbits, to: "orbits + 1"}]
     transitions:
       - {to: Approach, when: "Perception.ball_age > params.lost_after_s or (Perception.ball_ground_valid and Perception.ball_distance > 0.5)"}
@@ -219,6 +228,7 @@ states:
       Inertial: {}
       Perception: {stimulus: ball}
       FollowBall: {}
+      Team: {chasing: true}
     transitions:
       - {to: LookForBall, when: "Perception.ball_age > params.lost_after_s"}
       - {to: Approach, when: "state_time > dribble_s"}
@@ -229,13 +239,25 @@ states:
       Perception: {stimulus: ball}
       FaceBall: {}
       FixMove: {movement: "chosen", align_x: "align(1)", align_y: "align(2)"}
+      Team: {chasing: true}
     transitions:
       - {to: Approach, when: "FixMove.done and Perception.ball_visible"}
       - {to: LookForBall, when: "FixMove.done or FixMove.phase == 'failed'", do: [{set: last_distance, to: 9}]}
       - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}, {set: last_distance, to: "Perception.ball_distance"}]}
+  Support:
+    # A teammate goes for the ball and would be there sooner: stand, keep the ball in view, and
+    # go for it again once the teammate no longer claims it or we would be sooner.
+    activate:
+      Inertial: {}
+      WatchBall: {}
+      Team: {chasing: false}
+    transitions:
+      - {to: Approach, when: "not Team.mate_has_ball and Perception.ball_visible", for: 1.0}
+      - {to: LookForBall, when: "not Team.mate_has_ball", for: 3.0}
   Fallen:
     activate:
       Inertial: {}
+      Team: {chasing: false}  # teammates hear that we fell, and stop leaving the ball to us
       FixMove: {movement: "Inertial.fallen_front and 'getup_front' or 'getup_back'", $restart: true}
     transitions:
       - {to: LookForBall, when: "FixMove.done and not Inertial.fallen"}

@@ -141,7 +141,7 @@ MatchRunResult run_match(const platform::Scenario& sc, const MatchRunOptions& op
     if (!opt.motions.empty()) s->host.engine().provide(&s->motions.emplace(opt.motions));
     s->perception.attacks_minus_x = platform::attacked_side(s->spec->team) < 0;
     s->host.engine().provide(&s->perception);
-    s->host.engine().provide<gamecontroller::TeamLink>(&team_net.link(i));
+    if (opt.team_messages) s->host.engine().provide<gamecontroller::TeamLink>(&team_net.link(i));
     s->pose_check.emplace(s->host.engine());
     if (opt.watch) s->host.watch_behaviors([](const Diagnostics& dd, bool later) { print_reload(dd, later); });
     if (!opt.out.empty()) {

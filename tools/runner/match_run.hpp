@@ -25,6 +25,7 @@ struct MatchRunOptions {
   platform::sim::RunOptions run;  // pacing, pictures, progress (log_path is set from `out`)
   platform::sim::RefereeRules referee{true, true};
   bool watch = false;  // reload each robot's edited behaviour files
+  bool team_messages = true;  // each robot's Team component talks to its teammates (team_network.hpp)
   // The Manager of each robot: this address, the port plus the robot's index (0 stays "any free
   // one"), unless the robot's `manager:` says otherwise; none when unset or off.
   std::optional<manager::ManagerOptions> manager;
