@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 #include <opencv2/imgproc.hpp>
 
 #include "platform/angles.hpp"
@@ -243,8 +244,15 @@ void Renderer::render(const Eigen::Isometry3d& world_T_camera, const CameraIntri
     }
   }
   blur(out);
-  if (fx[Realism::Vignetting] && vignette_.size() != static_cast<std::size_t>(in.width) * in.height)
+  if (fx[Realism::Vignetting] && vignette_.size() != static_cast<std::size_t>(in.width) * in.height) {
     vignetting_map(in.width, in.height, fx.corner_brightness, vignette_);
+    const auto [lo, hi] = std::minmax_element(vignette_.begin(), vignette_.end());
+    vig_lo_ = *lo;
+    vig_step_ = (*hi - *lo) / 255.0f;
+    vig_level_.resize(vignette_.size());
+    for (std::size_t i = 0; i < vignette_.size(); ++i)
+      vig_level_[i] = static_cast<std::uint8_t>(vig_step_ > 0 ? std::lround((vignette_[i] - vig_lo_) / vig_step_) : 0);
+  }
   pack(out);
 }
 
@@ -273,18 +281,44 @@ void Renderer::pack(Frame& out) {
   if (fx[Realism::Vignetting] || fx[Realism::Drift]) {
     // Light times the pixel's vignetting and the run's exposure (Y, and U, V around 128 alike, as
     // a scaled RGB), then the white balance's tint in proportion to the luminance.
-    const bool drift = fx[Realism::Drift], vig = fx[Realism::Vignetting] && vignette_.size() == pairs * 2;
-    const float g = static_cast<float>(gain_ * (drift ? drift_.exposure(out.stamp) : 1.0));
-    const float tu = drift ? static_cast<float>(drift_.u(out.stamp)) : 0.0f, tv = drift ? static_cast<float>(drift_.v(out.stamp)) : 0.0f;
-    auto byte = [](float x) { return static_cast<std::uint8_t>(std::min(std::max(x, 0.0f), 255.0f)); };
-    for (std::size_t i = 0; i < pairs; ++i, s += 6, d += 4) {
-      const float f0 = vig ? g * vignette_[2 * i] : g, f1 = vig ? g * vignette_[2 * i + 1] : g, fm = 0.5f * (f0 + f1);
-      const float y0 = s[0] * f0, y1 = s[3] * f1, ym = 0.5f * (y0 + y1);
-      d[0] = byte(y0 + 0.5f);
-      d[1] = byte(128.5f + (0.5f * (s[1] + s[4]) - 128.0f) * fm + tu * ym);
-      d[2] = byte(y1 + 0.5f);
-      d[3] = byte(128.5f + (0.5f * (s[2] + s[5]) - 128.0f) * fm + tv * ym);
-    }
+    // In integers (a float loop here cost ~3x the rest of the frame): the factor of each of the
+    // 256 vignetting levels times this frame's gain in Q14, so a pixel is a byte lookup, a
+    // multiply and a shift; chroma and tint are summed in Q15 and rounded once. The levels are
+    // at most 0.9 / 255 apart, so Y moves by under 0.7 of a level at worst (corner 0.1, +50 %
+    // exposure) against the float formula, far inside the noise (sigma 3).
+    const bool drift = fx[Realism::Drift], vig = fx[Realism::Vignetting] && vig_level_.size() == pairs * 2;
+    const double g = gain_ * (drift ? drift_.exposure(out.stamp) : 1.0);
+    constexpr int kQ = 14;
+    for (int l = 0; l < 256; ++l)
+      level_gain_[l] = static_cast<std::int32_t>(std::lround(g * (vig ? vig_lo_ + vig_step_ * l : 1.0f) * (1 << kQ)));
+    // tu x mean Y in Q15 is tu x 2^14 x (y0 + y1).
+    const std::int32_t tu = drift ? static_cast<std::int32_t>(std::lround(drift_.u(out.stamp) * (1 << kQ))) : 0;
+    const std::int32_t tv = drift ? static_cast<std::int32_t>(std::lround(drift_.v(out.stamp) * (1 << kQ))) : 0;
+    constexpr std::int32_t kHalf = 1 << (kQ - 1), kMid = (128 << (kQ + 1)) + (1 << kQ);  // 128.5 in Q15
+    auto byte = [](std::int32_t x) { return static_cast<std::uint8_t>(std::clamp(x, 0, 255)); };
+    auto run = [&](auto with_levels) {
+      const std::uint8_t* lv = vig_level_.data();
+      const std::int32_t flat = level_gain_[0];
+      for (std::size_t i = 0; i < pairs; ++i, s += 6, d += 4) {
+        std::int32_t f0 = flat, f1 = flat;
+        if constexpr (decltype(with_levels)::value) {
+          f0 = level_gain_[lv[2 * i]];
+          f1 = level_gain_[lv[2 * i + 1]];
+        }
+        // The tint reads Y before the clip, as the float formula did.
+        const std::int32_t y0 = (s[0] * f0 + kHalf) >> kQ, y1 = (s[3] * f1 + kHalf) >> kQ;
+        // (s1 + s4 - 256) x (f0 + f1) / 2 in Q14 is (mean U - 128) x mean factor in Q15.
+        const std::int32_t fm = (f0 + f1) >> 1, ysum = y0 + y1;
+        d[0] = static_cast<std::uint8_t>(std::min(y0, 255));
+        d[1] = byte((kMid + (s[1] + s[4] - 256) * fm + tu * ysum) >> (kQ + 1));
+        d[2] = static_cast<std::uint8_t>(std::min(y1, 255));
+        d[3] = byte((kMid + (s[2] + s[5] - 256) * fm + tv * ysum) >> (kQ + 1));
+      }
+    };
+    if (vig)
+      run(std::true_type{});
+    else
+      run(std::false_type{});
   } else if (gain_ == 1.0) {
     for (std::size_t i = 0; i < pairs; ++i, s += 6, d += 4) {
       d[0] = s[0];

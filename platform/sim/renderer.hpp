@@ -93,6 +93,11 @@ class Renderer {
   Eigen::Vector2d blur_px_ = Eigen::Vector2d::Zero();
   std::array<SeenCamera, 2> seen_;
   std::vector<float> vignette_;  // per pixel; empty: off
+  // pack's fast path: vignette_ quantised to 256 levels evenly over [vig_lo_, 1] (one byte a
+  // pixel, built with the map), and per frame each level's gain x factor in Q14 fixed point.
+  std::vector<std::uint8_t> vig_level_;
+  float vig_lo_ = 1.0f, vig_step_ = 0.0f;
+  std::array<std::int32_t, 256> level_gain_{};
   Drift drift_;
 
   // Per-frame camera state.
