@@ -296,14 +296,16 @@ void Renderer::pack(Frame& out) {
     const std::int32_t tv = drift ? static_cast<std::int32_t>(std::lround(drift_.v(out.stamp) * (1 << kQ))) : 0;
     constexpr std::int32_t kHalf = 1 << (kQ - 1), kMid = (128 << (kQ + 1)) + (1 << kQ);  // 128.5 in Q15
     auto byte = [](std::int32_t x) { return static_cast<std::uint8_t>(std::clamp(x, 0, 255)); };
-    auto run = [&](auto with_levels) {
-      const std::uint8_t* lv = vig_level_.data();
-      const std::int32_t flat = level_gain_[0];
+    // Locals, not the captured s and d: the byte stores may alias anything they point through.
+    auto run = [pairs, tu, tv, byte, src = s, dst = d, lv = vig_level_.data(), lg = level_gain_.data()](auto with_levels) {
+      const std::uint8_t* s = src;
+      std::uint8_t* d = dst;
+      const std::int32_t flat = lg[0];
       for (std::size_t i = 0; i < pairs; ++i, s += 6, d += 4) {
         std::int32_t f0 = flat, f1 = flat;
         if constexpr (decltype(with_levels)::value) {
-          f0 = level_gain_[lv[2 * i]];
-          f1 = level_gain_[lv[2 * i + 1]];
+          f0 = lg[lv[2 * i]];
+          f1 = lg[lv[2 * i + 1]];
         }
         // The tint reads Y before the clip, as the float formula did.
         const std::int32_t y0 = (s[0] * f0 + kHalf) >> kQ, y1 = (s[3] * f1 + kHalf) >> kQ;
