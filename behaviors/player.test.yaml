@@ -11,15 +11,15 @@ cases:
     expect:
       - at: 0.15
         state: Approach
-        active: {Inertial: {}, Perception: {stimulus: ball}, FollowBall: {}}
+        active: {Inertial: {}, Perception: {stimulus: ball}, FollowBall: {}, Team: {chasing: true}}
       - at: 0.5
         state: SeekNet
-        active: {Inertial: {}, SearchNet: {goal: blue}}
+        active: {Inertial: {}, SearchNet: {goal: blue}, Team: {chasing: true}}
       - at: 1.05
         state: Kick
         vars: {chosen: kick_front_left}
         outputs: {kick: kick_front_left}
-        active: {Inertial: {}, Perception: {}, FaceBall: {}, FixMove: {movement: kick_front_left}}
+        active: {Inertial: {}, Perception: {}, FaceBall: {}, FixMove: {movement: kick_front_left}, Team: {chasing: true}}
   - name: the net at an angle gives a diagonal kick
     params: {orbit_up_to_deg: 0}
     stubs:
@@ -29,7 +29,7 @@ cases:
       - at: 1.05
         state: Kick
         vars: {chosen: kick_diagonal_right}
-        active: {Inertial: {}, Perception: {}, FaceBall: {}, FixMove: {movement: kick_diagonal_right}}
+        active: {Inertial: {}, Perception: {}, FaceBall: {}, FixMove: {movement: kick_diagonal_right}, Team: {chasing: true}}
   - name: the net to the side gives a lateral kick
     params: {orbit_up_to_deg: 0}
     stubs:
@@ -49,7 +49,7 @@ cases:
       - at: 1.05
         state: Orbit
         vars: {orbit_pan: 40, orbits: 1}
-        active: {Inertial: {}, Perception: {}, FaceBall: {}, Orbit: {direction: 1, radius_m: 0.25}}
+        active: {Inertial: {}, Perception: {}, FaceBall: {}, Orbit: {direction: 1, radius_m: 0.25}, Team: {chasing: true}}
       # math.rad(40) / 0.2 = 3.5 s of orbit, then SeekNet again and a second orbit
       - at: 4.65
         state: Orbit
@@ -65,14 +65,14 @@ cases:
       - at: 0.05
         state: LookForBall
         vars: {last_bearing: 1}
-        active: {Inertial: {}, Perception: {}, SearchBall: {turn: 1, first: near}}  # at the start: the paper's search, bottom camera first
+        active: {Inertial: {}, Perception: {}, SearchBall: {turn: 1, first: near}, Team: {chasing: false}}  # at the start: the paper's search, bottom camera first
       - at: 1.45
         state: Approach
         vars: {last_bearing: -30}
         outputs: {last_ball_bearing_deg: -30}
       - at: 1.55
         state: LookForBall
-        active: {Inertial: {}, Perception: {}, SearchBall: {turn: -1, first: near}}  # lost 1 m away
+        active: {Inertial: {}, Perception: {}, SearchBall: {turn: -1, first: near}, Team: {chasing: false}}  # lost 1 m away
   - name: fallen on its front, it gets up with getup_front and looks for the ball again
     stubs:
       - {at: 1, Inertial: {fallen: true, fallen_front: true}}
@@ -82,7 +82,7 @@ cases:
         state: LookForBall
       - at: 1.35
         state: Fallen
-        active: {Inertial: {}, FixMove: {movement: getup_front}}
+        active: {Inertial: {}, FixMove: {movement: getup_front}, Team: {chasing: false}}
       - at: 3.05
         state: LookForBall
   - name: fallen on its back, getup_back
@@ -91,7 +91,7 @@ cases:
     expect:
       - at: 0.35
         state: Fallen
-        active: {Inertial: {}, FixMove: {movement: getup_back}}
+        active: {Inertial: {}, FixMove: {movement: getup_back}, Team: {chasing: false}}
   # Where the robot stands: the net's sides seen in the scan, and SearchNet's pose.
   - name: the net's sides either side of straight ahead give a front kick, whatever the net's centre says
     stubs:
@@ -110,7 +110,7 @@ cases:
       - at: 1.05
         state: Orbit
         vars: {plan: orbit, orbit_pan: "~ -24.75", orbits: 1}
-        active: {Inertial: {}, Perception: {}, FaceBall: {}, Orbit: {direction: -1}}
+        active: {Inertial: {}, Perception: {}, FaceBall: {}, Orbit: {direction: -1}, Team: {chasing: true}}
   - name: a goal too far to reach is kicked towards without walking round for a few degrees
     stubs:
       - {at: 0, Perception: {ball_visible: true, ball_ground_valid: true, ball_distance: 0.2, ball_ground_x: 0.2, ball_ground_y: 0.02}}
@@ -128,7 +128,7 @@ cases:
       - at: 1.05
         state: Dribble
         vars: {plan: dribble, dribble_s: 12}
-        active: {Inertial: {}, Perception: {stimulus: ball}, FollowBall: {}}
+        active: {Inertial: {}, Perception: {stimulus: ball}, FollowBall: {}, Team: {chasing: true}}
       - at: 13.15
         state: Approach
   - name: the same corner, but the pose heading off the net's sides as seen is not used
@@ -140,3 +140,17 @@ cases:
       - at: 1.05
         state: Kick
         vars: {plan: shoot}
+  - name: a teammate who would reach the ball sooner takes it; we watch until it is ours again
+    stubs:
+      - {at: 0, Perception: {ball_visible: true, ball_ground_valid: true, ball_distance: 1.5}}
+      - {at: 0.3, Team: {mate_has_ball: true}}
+      - {at: 2.0, Team: {mate_has_ball: false}}
+    expect:
+      - at: 0.25
+        state: Approach
+        active: {Inertial: {}, Perception: {stimulus: ball}, FollowBall: {}, Team: {chasing: true}}
+      - at: 1.0
+        state: Support
+        active: {Inertial: {}, WatchBall: {}, Team: {chasing: false}}
+      - at: 3.2
+        state: Approach
