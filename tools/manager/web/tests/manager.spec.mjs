@@ -133,14 +133,15 @@ test('Editor: an applied guard threshold changes the running behaviour; a broken
   await openPage(page, robot, 'editor');
   await page.locator('select[data-role=file]').selectOption('search_ball.yaml');
   const editor = page.locator('.cm-content');
-  await expect(editor).toContainText('state_time >= 3 * params.sweep_s');
+  const original = "state_time >= (params.first == 'far' and 2 or 3) * params.sweep_s";  // three sweeps (two when far)
+  await expect(editor).toContainText(original);
   const text = (await robot.get('/behaviors/search_ball.yaml'));
   const lines = text.split('\n');
-  const guardLine = lines.findIndex((l) => l.includes('state_time >= 3 * params.sweep_s')) + 1;
+  const guardLine = lines.findIndex((l) => l.includes(original)) + 1;
   const gen0 = (await robot.get('/behaviors')).generation;
 
   // Edit the threshold in the editor (3 sweeps -> 0.2 of one) and apply.
-  await replaceInEditor(page, 'state_time >= 3 * params.sweep_s', 'state_time >= 0.2 * params.sweep_s');
+  await replaceInEditor(page, original, 'state_time >= 0.2 * params.sweep_s');
   await page.locator('button[data-role=apply]').click();
   await expect(page.locator('[data-role=editor-status]')).toContainText('applied');
   await until(() => robot.get('/behaviors'), (b) => b.generation > gen0, { what: 'reloaded' });
@@ -195,9 +196,9 @@ test('Editor: an applied guard threshold changes the running behaviour; a broken
   await page.keyboard.press('Escape');
   await page.locator('button[data-role=revert]').click();
   await expect(page.locator('[data-role=editor-status]')).toContainText('reverted');
-  await expect(editor).toContainText('state_time >= 3 * params.sweep_s');
+  await expect(editor).toContainText(original);
   expect(await robot.get('/behaviors/search_ball.yaml')).toBe(text);
-  await until(() => robot.component('SearchBall'), (c) => c.machine.structure.states.find((x) => x.name === 'HeadSearch').transitions[0].when === 'state_time >= 3 * params.sweep_s', { what: 'the reverted version running' });
+  await until(() => robot.component('SearchBall'), (c) => c.machine.structure.states.find((x) => x.name === 'HeadSearch').transitions[0].when === original, { what: 'the reverted version running' });
   expect(errors.filter((e) => !/status of 422/.test(e))).toEqual([]);
 });
 

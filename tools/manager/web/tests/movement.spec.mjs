@@ -25,7 +25,7 @@ test('Movement: build a three-step kick, refuse a value outside a limit, mirror,
   expect((await robot.api('POST', '/sim/robot', { x: -1.5, y: 0, theta: 0 })).status).toBe(202);
   await page.goto(robot.pageUrl('movement'));
   await expect(page.locator('#badge')).toHaveText('connected');
-  await expect(page.locator('[data-role=movement-file] option')).toHaveCount(9);  // "(new)" and the eight files
+  await expect(page.locator('[data-role=movement-file] option')).toHaveCount(13);  // "(new)" and the twelve files
   const first = await robot.get('/movements/getup_back');  // the first file, open at the start
   await expect(page.locator('[data-role=steps] tbody tr')).toHaveCount(first.movement.steps.length);
 

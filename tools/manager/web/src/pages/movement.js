@@ -28,6 +28,7 @@ export class MovementPage {
     this.selected = 0;
     this.pendingDigest = null;  // the file on disk the shown diff is against
     this.limp = new Set();  // joints whose stiffness is off on the robot
+    this.loading = 0;  // counts opens and News: only the latest one's file is shown
     this.byHand = false;    // the simulator: a limp joint follows its slider
 
     this.fileSelect = h('select', { dataset: { role: 'movement-file' }, onchange: () => this.open(this.fileSelect.value) });
@@ -112,8 +113,10 @@ export class MovementPage {
 
   async open(name) {
     if (!name) return this.fresh();
+    // A file still loading when another is opened, or New is pressed, must not replace it.
+    const token = ++this.loading;
     const m = await this.app.command(() => this.app.api.get(`/movements/${encodeURIComponent(name)}`));
-    if (!m) return;
+    if (!m || token !== this.loading) return;
     if (!m.ok) {
       this.say(`${name}.mov does not parse here: ${m.text}`, 'bad');
       return;
@@ -123,6 +126,7 @@ export class MovementPage {
 
   // A one-step movement that holds the stand pose; the sliders start there.
   fresh() {
+    ++this.loading;
     this.fileSelect.value = '';
     this.setModel({ name: 'new_movement', steps: [{ duration: NEW_DURATION, set: {} }] });
   }
