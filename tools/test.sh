@@ -31,9 +31,10 @@ cmake --build build-asan -j"$jobs"
 seed_costs build-asan asan
 # All but the acceptance run (twenty whole seeded games, 30 s in Release and about ten times that
 # under ASan): it measures how well the player plays, and every path it takes is run by the
-# shorter closed-loop tests here too.
+# shorter closed-loop tests here too. Likewise the four-shard merge (ScoreMerge: sixteen short
+# games, 150 s under ASan), whose records' reading ScoreLines tests here.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^Acceptance\.'
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^(Acceptance|ScoreMerge)\.'
 
 cmake -S . -B build-tsan "${sanitizer_flags[@]}" -DACTIVA_TSAN=ON
 cmake --build build-tsan -j"$jobs" --target activa_manager_tests activa_behavior_tests activa_runner_tests

@@ -3,7 +3,15 @@
 // far a behaviour deciding by pose may be off.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "platform/field_config.hpp"
+#include "platform/paths.hpp"
 #include "platform/sim/scenario.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "tools/runner/sim_run.hpp"
 #include "tools/runner/summary.hpp"
 
@@ -32,14 +40,28 @@ TEST(PoseCheck, EstimatesFromTheNetAreComparedWithTheTruePose) {
 TEST(PoseCheck, NoEstimatePutsTheRobotOffTheCarpet) {
   // Seed 5 (the README's example run) to just past its second kick-off: at the centre spot,
   // looking at the net 3 m ahead, the feet of its posts lie near the horizon, where a pixel is
-  // decimetres of ground. One estimate there was 4.7 m off, behind our own goal, before
-  // Perception refused poses off the carpet; the rare case needs the whole run to reach it.
-  const SimRunResult r = run_sim(platform::random_start(5, 101.0), {});
+  // decimetres of ground. One estimate there put the robot at (-4.14, 2.17), behind our own
+  // goal and off the carpet, before Perception refused poses off the carpet; the rare case needs
+  // the whole run to reach it. Every estimate the run logged must lie on the carpet (how far
+  // off the ones on it may be is the other tests' matter: it depends on the camera and compiler).
+  const test::TempDir dir;
+  SimRunOptions o;
+  o.run.log_path = dir.file("run.jsonl");
+  const SimRunResult r = run_sim(platform::random_start(5, 101.0), o);
   ASSERT_TRUE(r.ran) << to_text(r.diagnostics);
-  ASSERT_GE(r.pose_errors.position_m.size(), 10u);
-  const Spread m = spread_of(r.pose_errors.position_m);
-  EXPECT_LT(m.max, 1.0) << format_summary(r);
-  EXPECT_LT(m.median, 0.15) << format_summary(r);
+  const auto field = platform::load_field_config(platform::default_field_config_path());
+  ASSERT_TRUE(field.ok()) << field.message();
+  std::ifstream in(dir.file("run.jsonl"));
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) {
+    const auto e = nlohmann::json::parse(line, nullptr, false);
+    if (e.is_discarded() || e.value("type", "") != "pose_estimate") continue;
+    ++n;
+    EXPECT_LE(std::abs(e.at("x").get<double>()), field->half_length() + field->border) << line;
+    EXPECT_LE(std::abs(e.at("y").get<double>()), field->half_width() + field->border) << line;
+  }
+  EXPECT_GE(n, 10u);
+  EXPECT_EQ(n, r.pose_errors.position_m.size()) << "every estimate is logged";
 }
 
 TEST(PoseCheck, ARunThatNeverSeesANetHasNoEstimates) {
