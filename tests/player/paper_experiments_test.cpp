@@ -151,12 +151,17 @@ KickChoice first_kick(const PlayerRun& run) {
 // The robot faces the side line, the ball at its feet, the sky-blue net it attacks to its right:
 // a lateral kick with the right leg, and the ball leaves to the right.
 TEST(PaperExperiments, NetToTheRightGivesALateralKickWithTheRightLeg) {
-  // The paper's Player kicks at once; ours first walks round the ball to face a net up to
-  // orbit_up_to_deg off. With that set to 0 (as a parent would modulate it), the paper's choice.
+  // The paper's Player kicks at once, towards the net; ours first walks round the ball to face a
+  // net up to orbit_up_to_deg off, and close to the goal may aim a diagonal kick inside the gap
+  // between the posts. With no orbit and every goal "far" (front_reach_m at its least), as a
+  // parent would modulate them, it kicks towards the goal's centre: the paper's choice. (Left to
+  // the gap, the choice 1 m from the goal is at the edge between diagonal and lateral, and
+  // clang's build and gcc's took different sides.)
   tools::SimRunOptions options;
   options.on_cycle = [](Engine& engine, BehaviorLibrary&, double) {
     Component* player = engine.find("Player");
     player->set_input(player->input_index("orbit_up_to_deg"), 0);
+    player->set_input(player->input_index("front_reach_m"), 0.5);
   };
   const PlayerRun run = run_traced(load_test_scenario("kick_net_right"), options);
   const KickChoice k = first_kick(run);
