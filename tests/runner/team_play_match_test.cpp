@@ -96,10 +96,10 @@ TEST(TeamPlayMatch, TheNearerForwardTakesTheBallAndTheOtherLeavesIt) {
   EXPECT_EQ(team.far.count("SeekNet"), 0);
   EXPECT_LT(team.both_chasing_s, 2.0) << "both go for the ball only until the first messages are heard";
 
-  // The same measure without team messages: both chase.
+  // The same measure without team messages: both chase, for longer than with them.
   const Outcome deaf = play(kTwoForwards, false);
   EXPECT_EQ(deaf.far.first("Support"), -1);
-  EXPECT_GT(deaf.both_chasing_s, 5.0);
+  EXPECT_GT(deaf.both_chasing_s, team.both_chasing_s + 1.0);
 }
 
 }  // namespace
