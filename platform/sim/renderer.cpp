@@ -1,4 +1,5 @@
 #include "platform/sim/renderer.hpp"
+#include "platform/sim/renderer_fill.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,17 +12,13 @@
 namespace activa::platform::sim {
 namespace {
 
-constexpr int kShift = 4;  // sub-pixel bits for OpenCV's polygon and ellipse fills
-constexpr double kScale = 1 << kShift;
+using fill::kScale;
+using fill::kShift;
+using fill::yuv;
 constexpr double kNear = 0.02;     // metres: nearer parts are clipped away
 constexpr double kGuard = 64.0;    // pixels beyond the image edge kept by clipping (keeps ints small)
 constexpr int kMaxPoly = 24;
 constexpr std::size_t kNoiseSize = 1 << 20;  // > one frame's bytes, so noise does not repeat in a frame
-
-cv::Scalar yuv(const Rgb& rgb) {
-  const Yuv v = rgb_to_yuv(rgb);
-  return cv::Scalar(v.y, v.u, v.v);
-}
 
 }  // namespace
 

@@ -7,22 +7,20 @@
 #include <opencv2/imgproc.hpp>
 
 #include "platform/sim/renderer.hpp"
+#include "platform/sim/renderer_fill.hpp"
 
 namespace activa::platform::sim {
 namespace {
 
-constexpr int kShift = 4;  // as renderer.cpp: sub-pixel bits of the ellipse fills
-constexpr double kScale = 1 << kShift;
+using fill::kScale;
+using fill::kShift;
+using fill::yuv;
 constexpr double kStrand = 0.01;  // metres: a net strand's width
 
 // A colour under k times the light: RGB scaled, so Y scales and U, V scale around 128.
 cv::Scalar lit(const cv::Scalar& c, double k) { return {c[0] * k, 128 + (c[1] - 128) * k, 128 + (c[2] - 128) * k}; }
 // Mixed a fraction s towards white (a specular highlight is the light's colour).
 cv::Scalar whiter(const cv::Scalar& c, double s) { return {c[0] + (255 - c[0]) * s, c[1] + (128 - c[1]) * s, c[2] + (128 - c[2]) * s}; }
-cv::Scalar yuv(const Rgb& rgb) {
-  const Yuv v = rgb_to_yuv(rgb);
-  return cv::Scalar(v.y, v.u, v.v);
-}
 
 }  // namespace
 
