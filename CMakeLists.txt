@@ -67,6 +67,36 @@ endif()
 
 set(ACTIVA_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# Precompiled headers for clang's build (the ASan + UBSan + fuzz build, CI's longest): the heavy
+# library headers a target's files share are parsed once per target instead of once per file,
+# about a fifth of each file's compile time. Not for GCC 12: there the inlined code of a
+# precompiled <string> is no longer treated as a system header's, and its false positives
+# (-Wstringop-overflow, -Wstringop-overread, -Warray-bounds, as -Wrestrict's below) become errors.
+# -DACTIVA_PCH=OFF checks that every file includes what it uses. Groups: std, eigen (before
+# httplib, whose <resolv.h> defines the `_res` Eigen's products use as a name), yaml, json, cli,
+# gtest, httplib (always last).
+option(ACTIVA_PCH "Precompile the shared library headers of the larger targets (clang)" ON)
+set(activa_pch_std <string> <vector> <map> <unordered_map> <memory> <functional> <optional> <filesystem>
+  <chrono> <sstream>)
+set(activa_pch_eigen <Eigen/Dense> <Eigen/Geometry> <opencv2/core.hpp>)
+set(activa_pch_yaml <yaml-cpp/yaml.h>)
+set(activa_pch_json <nlohmann/json.hpp>)
+set(activa_pch_cli <CLI/CLI.hpp>)
+set(activa_pch_gtest <gtest/gtest.h> <gmock/gmock.h>)
+set(activa_pch_httplib <httplib.h>)
+function(activa_precompile target)
+  if(NOT ACTIVA_PCH OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    return()
+  endif()
+  set(headers ${activa_pch_std})
+  foreach(group IN ITEMS eigen yaml json cli gtest httplib)  # this order, whatever the caller's
+    if(group IN_LIST ARGN)
+      list(APPEND headers ${activa_pch_${group}})
+    endif()
+  endforeach()
+  target_precompile_headers(${target} PRIVATE ${headers})
+endfunction()
+
 add_subdirectory(engine)
 add_subdirectory(platform)
 add_subdirectory(primitives)

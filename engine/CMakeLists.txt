@@ -17,3 +17,4 @@ file(GLOB_RECURSE language_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/la
 add_library(activa_language STATIC ${language_srcs})
 target_link_libraries(activa_language PUBLIC activa_core activa_files PkgConfig::LUA PRIVATE activa_warnings)
 target_compile_definitions(activa_language PRIVATE ACTIVA_SCHEMA_FILE="${ACTIVA_SOURCE_DIR}/schemas/behavior.schema.json")
+activa_precompile(activa_language yaml json)

@@ -33,3 +33,4 @@ target_link_libraries(activa_platform
 target_compile_definitions(activa_platform PRIVATE
   ACTIVA_PLATFORM_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   ACTIVA_MOTIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../motions")
+activa_precompile(activa_platform eigen yaml)

@@ -22,6 +22,14 @@ foreach(area IN LISTS areas)
   endif()
   # Labelled by area, so a build that makes only some binaries (tools/test.sh's ThreadSanitizer
   # one) runs theirs with ctest -L, in parallel.
+  list(LENGTH srcs n)
+  if(n GREATER 3)  # a precompiled header pays for itself from a few files on
+    if(area STREQUAL "manager")
+      activa_precompile(${target} eigen yaml json gtest httplib)
+    else()
+      activa_precompile(${target} eigen yaml json gtest)
+    endif()
+  endif()
   gtest_discover_tests(${target} WORKING_DIRECTORY ${ACTIVA_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
 endforeach()
 

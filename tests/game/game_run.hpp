@@ -11,6 +11,7 @@
 #include "platform/gamecontroller/player_config.hpp"
 #include "platform/sim/sim_robot.hpp"
 #include "tests/player/trace.hpp"
+#include "tests/support/flat_camera.hpp"
 #include "tools/runner/game_session.hpp"
 
 namespace activa::test {
@@ -53,6 +54,7 @@ struct GameRun {
 };
 
 // `during(session, t)` runs after every cycle (a test switches the GameController off, say).
+// These games are about the rules and the link, so they run on the flat camera.
 inline GameRun run_game(const platform::Scenario& scenario,
                         const std::function<void(tools::GameSession&, double)>& during = {}) {
   GameRun g;
@@ -81,7 +83,7 @@ inline GameRun run_game(const platform::Scenario& scenario,
     g.samples.push_back(x);
     if (during) during(s, t);
   };
-  g.run = run_traced(scenario, o);
+  g.run = run_traced(flat_camera(scenario), o);
   g.records = s.game()->records();
   g.returns = s.game()->controller().returns();
   g.return_counts = s.game()->controller().return_counts();

@@ -21,6 +21,7 @@
 #include "platform/sim/scenario.hpp"
 #include "platform/sim/simulator.hpp"
 #include "primitives/motion_library.hpp"
+#include "tests/support/flat_camera.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tools/manager/manager_client.hpp"
 #include "tools/manager/manager_session.hpp"
@@ -70,7 +71,7 @@ struct ManagedSim {
     const Diagnostics d = host.load_behaviors({behaviors});
     EXPECT_FALSE(has_errors(d)) << to_text(d);
     library = host.library();
-    auto made = platform::sim::Simulator::from_scenario(platform::random_start(o.seed, 600));
+    auto made = platform::sim::Simulator::from_scenario(flat_camera(platform::random_start(o.seed, 600)));
     EXPECT_TRUE(made.ok()) << made.message();
     if (!made.ok()) return;
     sim = std::move(*made.value);

@@ -145,7 +145,9 @@ TEST_F(Host, TheFileWatchersThreadStagesASavedEditAndTheLoopSwapsItIn) {
   // within a bound; each cycle sees either the old value or the new one.
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   std::vector<double> seen;
-  while (host->library()->generation() == 1 && std::chrono::steady_clock::now() < give_up) {
+  // The watcher reports after it has staged, so the loop may swap the edit in before the report
+  // arrives: wait for both.
+  while ((host->library()->generation() == 1 || reports.load() == 0) && std::chrono::steady_clock::now() < give_up) {
     host->cycle(now += 10 * kMs);
     const double level = idle->input(idle->input_index("level"));
     if (seen.empty() || seen.back() != level) seen.push_back(level);
