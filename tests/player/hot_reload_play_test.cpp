@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "tests/player/trace.hpp"
+#include "tests/support/flat_camera.hpp"
 
 namespace activa::test {
 namespace {
@@ -72,7 +73,7 @@ struct HotReloadDuringPlay : ::testing::Test {
                       R"Y(when: "math.abs(Head.pan_deg) > ")Y");
     broken_line = line_of(broken, R"Y(when: "math.abs(Head.pan_deg) > ")Y");
     ASSERT_GT(broken_line, 0);
-    sc = load_test_scenario("turn_at_35");
+    sc = flat_camera(load_test_scenario("turn_at_35"));  // about the reload, not perception
     sc.duration = 20;
 
     tools::SimRunOptions o;
