@@ -133,12 +133,17 @@ Scenario random_start(std::uint64_t seed, double duration) {
     const double u = static_cast<double>((x * 0x2545F4914F6CDD1Dull) >> 11) / 9007199254740992.0;
     return lo + (hi - lo) * u;
   };
-  // Inside the lines, a little away from them so the ball is in play.
-  s.robot_pose = Eigen::Vector3d(uniform(-2.8, -0.2), uniform(-1.8, 1.8), uniform(-M_PI, M_PI));
+  // Inside the lines, a little away from them so the ball is in play. Drawn one by one, last
+  // coordinate first: the order in which a call's arguments are evaluated is unspecified (GCC
+  // went right to left, clang left to right, so clang's builds played other starts for a seed);
+  // this is the order GCC drew, which the measured results are of.
+  const double theta = uniform(-M_PI, M_PI), robot_y = uniform(-1.8, 1.8), robot_x = uniform(-2.8, -0.2);
+  s.robot_pose = Eigen::Vector3d(robot_x, robot_y, theta);
   s.head_yaw = 0;
   s.head_pitch = 0.3;
   for (;;) {  // not under the robot
-    s.ball = Eigen::Vector2d(uniform(-2.7, 2.7), uniform(-1.8, 1.8));
+    const double ball_y = uniform(-1.8, 1.8), ball_x = uniform(-2.7, 2.7);
+    s.ball = Eigen::Vector2d(ball_x, ball_y);
     if ((s.ball - s.robot_pose.head<2>()).norm() > 0.3) break;
   }
   return s;

@@ -322,8 +322,12 @@ void SimRobot::step_walk(double h) {
   const double now = world_.time();
   if (now >= next_noise_) {
     // Foot slip: the executed velocity differs from the commanded one by a factor per period.
-    noise_ = Eigen::Vector4d(1 + w.noise_relative * rng_.gaussian(), 1 + w.noise_relative * rng_.gaussian(),
-                             1 + w.noise_relative * rng_.gaussian(), w.noise_turn_drift * rng_.gaussian());
+    // Drawn one by one, last component first: the order in which a call's arguments are evaluated
+    // is unspecified (GCC went right to left, clang left to right, so a seed walked differently
+    // in clang's builds); this is the order GCC drew, which the measured results are of.
+    const double drift = w.noise_turn_drift * rng_.gaussian(), turn = 1 + w.noise_relative * rng_.gaussian(),
+                 sideways = 1 + w.noise_relative * rng_.gaussian(), forward = 1 + w.noise_relative * rng_.gaussian();
+    noise_ = Eigen::Vector4d(forward, sideways, turn, drift);
     next_noise_ = now + w.noise_period;
   }
   const bool moving = vel_.norm() > 1e-9;

@@ -72,6 +72,19 @@ TEST(Scenario, ShippedScenariosLoad) {
   EXPECT_GE(n, 1);
 }
 
+// A seed is the same start in every build: clang's (the ASan build) once drew the pose's
+// coordinates in the other order, since a call's arguments are evaluated in an unspecified order,
+// and played other starts than GCC's for the same seed. The values are GCC's, which the measured
+// results (activa score) are of.
+TEST(Scenario, ARandomStartIsTheSameInEveryBuild) {
+  const Scenario s = random_start(1, 10);
+  EXPECT_NEAR(s.robot_pose.x(), -2.0516, 1e-4);
+  EXPECT_NEAR(s.robot_pose.y(), -1.7379, 1e-4);
+  EXPECT_NEAR(s.robot_pose.z(), 0.3957, 1e-4);
+  EXPECT_NEAR(s.ball.x(), 0.6981, 1e-4);
+  EXPECT_NEAR(s.ball.y(), -0.6446, 1e-4);
+}
+
 std::string run_logged(const std::string& scenario_text, std::uint64_t seed_override = 0) {
   auto s = parse_scenario(scenario_text, "s.yaml");
   EXPECT_TRUE(s.ok()) << s.message();

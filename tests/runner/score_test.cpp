@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "tests/support/temp_dir.hpp"
@@ -41,7 +42,7 @@ TEST(ScoreShards, TheShardIsKOfN) {
 
 TEST(ScoreLines, ARecordReadsBackExactly) {
   const test::TempDir dir;
-  StartResult a{7, 120, 53.123456789012, 1, 2, 3, 251.5, 9876.25, 1600};
+  StartResult a{7, 120, 53.123456789012, 1, 2, 3, 251.5, 9876.25, 1600, 31.0625};
   StartResult b{8, 120, -1, 0, 0, 0, 0, 0, 0};
   const std::string path = dir.write("s.jsonl", to_json_line(a) + "\n" + to_json_line(b) + "\n");
   const auto read = read_start_lines({path});
@@ -55,7 +56,51 @@ TEST(ScoreLines, ARecordReadsBackExactly) {
   EXPECT_EQ(r.camera_switches, 3);
   EXPECT_EQ(r.cpu_max_us, 9876.25);
   EXPECT_EQ(r.frames, 1600u);
+  EXPECT_EQ(r.walk_to_ball_s, 31.0625);
   EXPECT_EQ((*read)[1].goal_s, -1);
+  EXPECT_EQ((*read)[1].walk_to_ball_s, -1);
+}
+
+// Records written before the walk to the ball was kept still merge; the summary then says
+// nothing of it rather than a median of unknowns.
+TEST(ScoreLines, ARecordWithoutTheWalkToTheBallReadsAsUnknown) {
+  const test::TempDir dir;
+  const std::string old_line =
+      R"({"seed":4,"limit_s":120,"goal_s":40.5,"own_goals":0,"falls":0,"camera_switches":2,)"
+      R"("cpu_us":{"median":300,"max":900,"frames":1200}})";
+  const auto read = read_start_lines({dir.write("old.jsonl", old_line + "\n")});
+  ASSERT_TRUE(read.ok()) << read.message();
+  ASSERT_EQ(read->size(), 1u);
+  EXPECT_EQ((*read)[0].walk_to_ball_s, -1);
+  EXPECT_EQ(score_summary(*read).find("walking to the ball"), std::string::npos) << score_summary(*read);
+  StartResult known = (*read)[0];
+  known.walk_to_ball_s = 12.5;
+  EXPECT_NE(score_summary({known}).find("walking to the ball alone (turn to it, then straight, at the walk's limits): "
+                                        "median 12.5 s over 1 starts"),
+            std::string::npos)
+      << score_summary({known});
+  const std::string bad = dir.write("bad.jsonl", old_line.substr(0, old_line.size() - 1) + R"(,"walk_to_ball_s":"far"})" + "\n");
+  const auto refused = read_start_lines({bad});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.message().find("'walk_to_ball_s' is not a number >= 0"), std::string::npos) << refused.message();
+}
+
+// The yardstick: the turn to face the ball (the short way round) at max_turn, then straight at
+// max_forward.
+TEST(ScoreYardstick, TheWalkToTheBallTurnsTheShortWayThenWalksStraight) {
+  platform::WalkLimits walk;
+  walk.max_forward = 0.1;
+  walk.max_sideways = 0.05;
+  walk.max_turn = 0.5;
+  platform::Scenario s;
+  s.robot_pose = Eigen::Vector3d(1, 1, 0);
+  s.ball = Eigen::Vector2d(2, 1);
+  EXPECT_NEAR(walk_to_ball_s(s, walk), 10.0, 1e-9);  // ahead, 1 m
+  s.ball = Eigen::Vector2d(1, 2);
+  EXPECT_NEAR(walk_to_ball_s(s, walk), M_PI / 2 / 0.5 + 10.0, 1e-9);  // to the left
+  s.robot_pose.z() = 3.0;                                               // facing back, a little left
+  s.ball = Eigen::Vector2d(1 + std::cos(-3.0), 1 + std::sin(-3.0));     // behind it, a little right
+  EXPECT_NEAR(walk_to_ball_s(s, walk), (2 * M_PI - 6.0) / 0.5 + 10.0, 1e-9);
 }
 
 TEST(ScoreLines, WhatIsNotARecordIsALocatedError) {

@@ -8,6 +8,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "platform/robot_config.hpp"
 #include "tools/runner/run_statistics.hpp"
 
 namespace activa::tools {
@@ -52,10 +53,17 @@ std::vector<std::uint64_t> shard_seeds(std::uint64_t first, std::uint64_t starts
   return seeds;
 }
 
+double walk_to_ball_s(const platform::Scenario& start, const platform::WalkLimits& walk) {
+  const Eigen::Vector2d to = start.ball - start.robot_pose.head<2>();
+  const double turn = std::abs(std::remainder(std::atan2(to.y(), to.x()) - start.robot_pose.z(), 2 * M_PI));
+  return turn / walk.max_turn + to.norm() / walk.max_forward;
+}
+
 Result<StartResult> run_start(std::uint64_t seed, double limit_s, const SimRunOptions& options) {
   SimRunOptions o = options;
   o.stop_at_first_goal = true;
-  const SimRunResult r = run_sim(platform::random_start(seed, limit_s), o);
+  const platform::Scenario start = platform::random_start(seed, limit_s);
+  const SimRunResult r = run_sim(start, o);
   if (!r.ran) return Result<StartResult>::failure(r.diagnostics);
   StartResult s;
   s.seed = seed;
@@ -68,6 +76,9 @@ Result<StartResult> run_start(std::uint64_t seed, double limit_s, const SimRunOp
   s.cpu_median_us = cpu.median;
   s.cpu_max_us = cpu.max;
   s.frames = cpu.n;
+  // The run has read the robot's file already; a failure here would have stopped it.
+  if (const auto robot = platform::load_robot_config(start.robot_config); robot.ok())
+    s.walk_to_ball_s = walk_to_ball_s(start, robot->walk.limits);
   return {s, {}};
 }
 
@@ -87,7 +98,8 @@ std::string to_json_line(const StartResult& r) {
                   {"own_goals", r.own_goals},
                   {"falls", r.falls},
                   {"camera_switches", r.camera_switches},
-                  {"cpu_us", {{"median", r.cpu_median_us}, {"max", r.cpu_max_us}, {"frames", r.frames}}}};
+                  {"cpu_us", {{"median", r.cpu_median_us}, {"max", r.cpu_max_us}, {"frames", r.frames}}},
+                  {"walk_to_ball_s", r.walk_to_ball_s >= 0 ? json(r.walk_to_ball_s) : json(nullptr)}};
   return j.dump();
 }
 
@@ -123,6 +135,7 @@ std::optional<StartResult> parse_record(const json& j, std::string& why) {
   if (cpu == j.end() || !cpu->is_object()) return why = "no 'cpu_us' object", std::nullopt;
   if (!number(*cpu, "median", r.cpu_median_us) || !number(*cpu, "max", r.cpu_max_us) || !count(*cpu, "frames", r.frames))
     return std::nullopt;
+  if (j.contains("walk_to_ball_s") && !number(j, "walk_to_ball_s", r.walk_to_ball_s, true)) return std::nullopt;
   return r;
 }
 
@@ -177,7 +190,7 @@ Result<std::vector<StartResult>> read_start_lines(const std::vector<std::string>
 std::string score_summary(std::vector<StartResult> starts) {
   std::sort(starts.begin(), starts.end(), [](const StartResult& a, const StartResult& b) { return a.seed < b.seed; });
   int scored = 0, own = 0;
-  std::vector<double> times, medians;
+  std::vector<double> times, medians, walks;
   double cpu_max = 0;
   std::uint64_t frames = 0;
   for (const StartResult& s : starts) {
@@ -186,6 +199,7 @@ std::string score_summary(std::vector<StartResult> starts) {
       times.push_back(s.goal_s);
     }
     own += s.own_goals;
+    if (s.walk_to_ball_s >= 0) walks.push_back(s.walk_to_ball_s);
     if (s.frames > 0) medians.push_back(s.cpu_median_us);
     cpu_max = std::max(cpu_max, s.cpu_max_us);
     frames += s.frames;
@@ -194,6 +208,9 @@ std::string score_summary(std::vector<StartResult> starts) {
   std::string out = "scored " + std::to_string(scored) + " of " + std::to_string(starts.size()) + " within " +
                     fixed(limit, 0) + " s, " + std::to_string(own) + " own goals, median time to goal " +
                     fixed(times.empty() ? -1 : spread_of(times).median, 1) + " s\n";
+  if (!walks.empty())
+    out += "walking to the ball alone (turn to it, then straight, at the walk's limits): median " +
+           fixed(spread_of(walks).median, 1) + " s over " + std::to_string(walks.size()) + " starts\n";
   if (!medians.empty())
     out += "sense-think-act CPU per camera cycle: median " + fixed(spread_of(medians).median, 0) +
            " us (of the starts' medians), max " + fixed(cpu_max, 0) + " us over " + std::to_string(frames) +

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "engine/files/result.hpp"
+#include "platform/robot.hpp"
+#include "platform/sim/scenario.hpp"
 #include "tools/runner/sim_run.hpp"
 
 namespace activa::tools {
@@ -24,7 +26,16 @@ struct StartResult {
   // of the same seed.
   double cpu_median_us = 0, cpu_max_us = 0;
   std::uint64_t frames = 0;
+  // A yardstick for goal_s: the walk to the ball alone (walk_to_ball_s below). -1: not known (a
+  // record written before it was kept).
+  double walk_to_ball_s = -1;
 };
+
+// Turning to face the ball at the walk's max_turn, then walking straight to its centre at
+// max_forward, from the scenario's start. The time to goal adds the search, the approach, the
+// kick and the ball's roll to it (and the walk's ramps and noise); it ignores that the omni walk
+// can turn and step sideways while it walks.
+double walk_to_ball_s(const platform::Scenario& start, const platform::WalkLimits& walk);
 
 // Shard K of N (1-based, as Playwright's and Jest's --shard): the starts whose index in the
 // range is K-1 modulo N. Every start is in exactly one shard, and shards stay balanced however
