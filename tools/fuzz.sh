@@ -26,12 +26,11 @@ targets=("$@")
 if ((${#targets[@]} == 0)); then
   read -r -a targets < "$build"/fuzz/targets.txt
 fi
-status=0
-for t in "${targets[@]}"; do
-  corpus=$build/corpus/$t findings=$build/findings/$t
+# One target: its run, then its line of results in $build/fuzz_TARGET.result.
+fuzz_one() {
+  local t=$1 corpus=$build/corpus/$1 findings=$build/findings/$1 log=$build/fuzz_$1.log result seeds runs cov
   mkdir -p "$corpus" "$findings"
   read -r -a seeds < "$build/fuzz/seeds_$t.txt"
-  log=$build/fuzz_$t.log
   # New inputs go to the first folder (the build's corpus); the seeds are only read.
   if "$build"/fuzz/fuzz_"$t" "$corpus" "${seeds[@]}" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
        -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" ${ACTIVA_FUZZ_SEED:+-seed=$ACTIVA_FUZZ_SEED} \
@@ -39,10 +38,27 @@ for t in "${targets[@]}"; do
     result=ok
   else
     result="FINDING (see $log and $findings/)"
-    status=1
   fi
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo '?')
-  printf 'fuzz %-16s %8s executions in %s s, coverage %s: %s\n' "$t" "$runs" "$secs" "$cov" "$result"
+  printf 'fuzz %-16s %8s executions in %s s, coverage %s: %s\n' "$t" "$runs" "$secs" "$cov" "$result" \
+    >"$build/fuzz_$t.result"
+}
+# One target per core at a time: each is single-threaded, and CI's time is bounded.
+for t in "${targets[@]}"; do
+  rm -f "$build/fuzz_$t.result"
+  fuzz_one "$t" &
+  while (($(jobs -rp | wc -l) >= jobs)); do wait -n || true; done
+done
+wait
+status=0
+for t in "${targets[@]}"; do
+  if [ -s "$build/fuzz_$t.result" ]; then
+    cat "$build/fuzz_$t.result"
+    grep -q ': ok$' "$build/fuzz_$t.result" || status=1
+  else
+    echo "fuzz $t: no result (the run did not finish)"
+    status=1
+  fi
 done
 exit $status
