@@ -26,13 +26,16 @@ params:
   pose_agrees_deg: {type: number, default: 12, min: 1, max: 90, doc: "a pose is used if it puts the net's sides within this of where the scan saw them"}
   max_orbits: {type: number, default: 3, min: 0, max: 10, doc: "walks round the ball between two approaches"}
   dribble_to_m: {type: number, default: 0.8, min: 0.2, max: 3, doc: "towards the point this far before the goal's centre"}
+  carry_max_s: {type: number, default: 30, min: 0, max: 60, doc: "a ball beyond front_reach_m (by the pose) is walked towards the goal for up to this long rather than kicked there (0: kicked)"}
+  carry_past_m: {type: number, default: 0.4, min: 0, max: 2, doc: "walked this far inside front_reach_m"}
+  min_orbit_deg: {type: number, default: 5, min: 0, max: 45, doc: "a walk round the ball shorter than this is not made: the kick goes from here"}
 vars:
   chosen: {type: enum, values: [kick_front_left, kick_front_right, kick_diagonal_left, kick_diagonal_right, kick_lateral_left, kick_lateral_right], default: kick_front_right, doc: "the kick chosen on leaving SeekNet"}
   last_bearing: {type: number, default: 1, doc: "deg: where the ball was last seen on the ground, left positive"}
   last_distance: {type: number, default: 0, doc: "m: how far the ball was last seen (near at the start, as the paper's search (Fig. 29); far after a kick)"}
   orbit_pan: {type: number, default: 0, doc: "deg: how far to walk round the ball (to the plan's direction, or the net's bearing)"}
   orbits: {type: number, default: 0, doc: "orbits since the last approach"}
-  plan: {type: enum, values: [bearing, far, shoot, orbit, dribble], default: bearing, doc: "what where the robot stands said on leaving SeekNet (bearing: the scan did not tell)"}
+  plan: {type: enum, values: [bearing, far, shoot, orbit, dribble, carry], default: bearing, doc: "what where the robot stands said on leaving SeekNet (bearing: the scan did not tell)"}
   dribble_s: {type: number, default: 0, doc: "s: how long to walk the ball"}
 lua: |
   -- Where the ball must lie for each kick (robot frame, m; motions/README.md), to align to.
@@ -96,12 +99,20 @@ lua: |
   end
   -- The plan and its direction: far -> towards the gap's centre; shoot -> kick along the
   -- direction; orbit -> turn the robot's front to it (the nearest inside the gap); dribble (by
-  -- the pose only) -> face the point in front of the goal and walk the ball there. bearing: the
-  -- scan saw neither a pose nor the net's two sides.
+  -- the pose only) -> face the point in front of the goal and walk the ball there; carry (far, by
+  -- the pose) -> face the gap's centre and walk the ball until a kick reaches: a kick from
+  -- further stops short and the robot walks after it anyway, at the same 0.1 m/s but over the
+  -- whole roll (about 3 m, 30 s) instead of only the part beyond the reach, and then searches
+  -- for it, turns to it and scans again. Further round than orbit_up_to_deg it is kicked as
+  -- before. bearing: the scan saw neither a pose nor the net's two sides.
   function decide()
     local g = Perception.ball_ground_valid and gap()
     if not g then return 'bearing', 0 end
-    if g.dist > params.front_reach_m then return 'far', wrap(g.lo + g.width / 2) end
+    if g.dist > params.front_reach_m then
+      local d = wrap(g.lo + g.width / 2)
+      if g.x and params.carry_max_s > 0 and math.abs(d) < params.orbit_up_to_deg then return 'carry', d end
+      return 'far', d
+    end
     if g.x and g.ball_width < params.dribble_below_deg then
       local tx = params.goal_x - params.dribble_to_m
       return 'dribble', wrap(math.deg(math.atan(-g.y, tx - g.x)) - g.theta)
@@ -144,17 +155,37 @@ lua: |
     end
     if mode == 'shoot' then return false end
     local a = math.abs(d)
-    if mode == 'dribble' then return a > params.front_kick_deg end
+    if mode == 'dribble' or mode == 'carry' then return a > params.front_kick_deg end
+    -- A short walk round does not turn the robot at all (the walk's ramps take longer than it):
+    -- it would only scan again. The kick from here is still inside the aimed part of the gap.
+    if mode == 'orbit' and a < params.min_orbit_deg then return false end
     -- Further round than orbit_up_to_deg: kick to that side instead (0: the paper's Player).
     if a >= params.orbit_up_to_deg then return false end
     return mode == 'orbit' or a > params.front_kick_deg
   end
-  function should_dribble() return plan_mode() == 'dribble' end
-  -- Long enough to walk the ball most of the way to the point in front of the goal.
+  function should_dribble()
+    local mode = plan_mode()
+    return mode == 'dribble' or mode == 'carry'
+  end
+  -- After a walk round by the plan (the net's sides or the pose), the robot faces the plan's
+  -- direction: the plan is walked or kicked ahead without another scan (2 to 4 s). By the net's
+  -- bearing alone, which a partial view of the net gives, it looks again.
+  function orbit_done() return state_time > math.rad(math.abs(orbit_pan)) / 0.2 end
+  function front_kick() return Perception.ball_ground_y >= 0 and 'kick_front_left' or 'kick_front_right' end
+  -- Long enough to walk the ball most of the way to the point in front of the goal; carried,
+  -- until it is carry_past_m inside a kick's reach.
   function dribble_time()
     local g = gap()
+    if plan_mode() == 'carry' then
+      return math.min(params.carry_max_s, (g.dist - params.front_reach_m + params.carry_past_m) / 0.1)
+    end
     local tx = params.goal_x - params.dribble_to_m
     return math.min(12, math.sqrt((tx - g.x) ^ 2 + g.y ^ 2) / 0.1)
+  end
+  -- Sideways while carrying: towards the ball's side, full speed 5 cm off the middle.
+  function carry_side()
+    if not Perception.ball_ground_valid then return 0 end
+    return math.max(-1, math.min(1, Perception.ball_ground_y / 0.05))
   end
   function ball_placed() return Perception.ball_visible and Perception.ball_ground_valid end
   function align(axis)
@@ -202,7 +233,9 @@ states:
       Team: {chasing: true}
     transitions:
       - {to: Orbit, when: "SearchNet.complete and Perception.ball_visible and should_orbit()",
-         do: [{set: orbit_pan, to: "orbit_deg()"}, {set: plan, to: "plan_mode()"}]}
+         do: [{set: orbit_pan, to: "orbit_deg()"}, {set: plan, to: "plan_mode()"}, {set: dribble_s, to: "should_dribble() and dribble_time() or 0"}]}
+      - {to: Carry, when: "SearchNet.complete and Perception.ball_visible and plan_mode() == 'carry'",
+         do: [{set: dribble_s, to: "dribble_time()"}, {set: plan, to: "plan_mode()"}]}
       - {to: Dribble, when: "SearchNet.complete and Perception.ball_visible and should_dribble()",
          do: [{set: dribble_s, to: "dribble_time()"}, {set: plan, to: "plan_mode()"}]}
       - {to: Kick, when: "SearchNet.complete and Perception.ball_visible",
@@ -220,7 +253,10 @@ states:
     on_enter: [{set: orbits, to: "orbits + 1"}]
     transitions:
       - {to: Approach, when: "Perception.ball_age > params.lost_after_s or (Perception.ball_ground_valid and Perception.ball_distance > 0.5)"}
-      - {to: SeekNet, when: "state_time > math.rad(math.abs(orbit_pan)) / 0.2"}
+      - {to: Carry, when: "orbit_done() and plan == 'carry'"}
+      - {to: Dribble, when: "orbit_done() and plan == 'dribble'"}
+      - {to: Kick, when: "orbit_done() and plan ~= 'bearing' and Perception.ball_visible", do: [{set: chosen, to: "front_kick()"}]}
+      - {to: SeekNet, when: "orbit_done()"}
       - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}, {set: last_distance, to: "Perception.ball_distance"}]}
   Dribble:
     # Walk through the ball: the feet push it on, towards the front of the goal; then look again.
@@ -232,6 +268,20 @@ states:
     transitions:
       - {to: LookForBall, when: "Perception.ball_age > params.lost_after_s"}
       - {to: Approach, when: "state_time > dribble_s"}
+      - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}, {set: last_distance, to: "Perception.ball_distance"}]}
+  Carry:
+    # Walk the ball on towards the goal, facing where the plan said: straight on, stepping
+    # sideways to keep it in front of the feet, never turning after it (FollowBall turns to
+    # wherever a push sent the ball, and the ball leaves the way it turned). Then look again.
+    activate:
+      Inertial: {}
+      Perception: {stimulus: ball}
+      FaceBall: {}
+      GoStraight: {speed: 1, sideways: "carry_side()"}
+      Team: {chasing: true}
+    transitions:
+      - {to: LookForBall, when: "Perception.ball_age > params.lost_after_s"}
+      - {to: Approach, when: "state_time > dribble_s or (ball_placed() and math.abs(Perception.ball_ground_y) > 0.25)"}
       - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}, {set: last_distance, to: "Perception.ball_distance"}]}
   Kick:
     activate:
