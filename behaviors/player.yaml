@@ -28,6 +28,7 @@ params:
   dribble_to_m: {type: number, default: 0.8, min: 0.2, max: 3, doc: "towards the point this far before the goal's centre"}
   carry_max_s: {type: number, default: 30, min: 0, max: 60, doc: "a ball beyond front_reach_m (by the pose) is walked towards the goal for up to this long rather than kicked there (0: kicked)"}
   carry_past_m: {type: number, default: 0.4, min: 0, max: 2, doc: "walked this far inside front_reach_m"}
+  recheck_within_m: {type: number, default: 1.8, min: 0, max: 10, doc: "a goal nearer than this is scanned for again after a walk round (the net's sides seen from the robot, 0.3 m behind the ball and moved round it, are off by more than the margin)"}
   min_orbit_deg: {type: number, default: 5, min: 0, max: 45, doc: "a walk round the ball shorter than this is not made: the kick goes from here"}
 vars:
   chosen: {type: enum, values: [kick_front_left, kick_front_right, kick_diagonal_left, kick_diagonal_right, kick_lateral_left, kick_lateral_right], default: kick_front_right, doc: "the kick chosen on leaving SeekNet"}
@@ -35,6 +36,7 @@ vars:
   last_distance: {type: number, default: 0, doc: "m: how far the ball was last seen (near at the start, as the paper's search (Fig. 29); far after a kick)"}
   orbit_pan: {type: number, default: 0, doc: "deg: how far to walk round the ball (to the plan's direction, or the net's bearing)"}
   orbits: {type: number, default: 0, doc: "orbits since the last approach"}
+  recheck: {type: bool, default: true, doc: "after this walk round, scan again before kicking"}
   plan: {type: enum, values: [bearing, far, shoot, orbit, dribble, carry], default: bearing, doc: "what where the robot stands said on leaving SeekNet (bearing: the scan did not tell)"}
   dribble_s: {type: number, default: 0, doc: "s: how long to walk the ball"}
 lua: |
@@ -171,6 +173,10 @@ lua: |
   -- direction: the plan is walked or kicked ahead without another scan (2 to 4 s). By the net's
   -- bearing alone, which a partial view of the net gives, it looks again.
   function orbit_done() return state_time > math.rad(math.abs(orbit_pan)) / 0.2 end
+  function needs_recheck()
+    local g = Perception.ball_ground_valid and gap()
+    return not g or plan_mode() == 'bearing' or g.dist < params.recheck_within_m
+  end
   function front_kick() return Perception.ball_ground_y >= 0 and 'kick_front_left' or 'kick_front_right' end
   -- Long enough to walk the ball most of the way to the point in front of the goal; carried,
   -- until it is carry_past_m inside a kick's reach.
@@ -182,10 +188,17 @@ lua: |
     local tx = params.goal_x - params.dribble_to_m
     return math.min(12, math.sqrt((tx - g.x) ^ 2 + g.y ^ 2) / 0.1)
   end
-  -- Sideways while carrying: towards the ball's side, full speed 5 cm off the middle.
+  -- Sideways while carrying: towards the ball's side, full speed 5 cm off the middle; forward
+  -- slower the more it is off (at 8 cm, none) and not at all once it is beside the feet, so that
+  -- the robot does not walk past it.
   function carry_side()
     if not Perception.ball_ground_valid then return 0 end
     return math.max(-1, math.min(1, Perception.ball_ground_y / 0.05))
+  end
+  function carry_speed()
+    if not Perception.ball_ground_valid then return 0.5 end
+    if Perception.ball_ground_x < 0.1 then return 0 end
+    return 1 - math.min(1, math.max(0, math.abs(Perception.ball_ground_y) - 0.03) / 0.05)
   end
   function ball_placed() return Perception.ball_visible and Perception.ball_ground_valid end
   function align(axis)
@@ -207,7 +220,13 @@ states:
     activate:
       Inertial: {}
       Perception: {stimulus: ball}
-      SearchBall: {turn: "last_bearing >= 0 and 1 or -1", first: "last_distance > 1 and 'far' or 'near'"}
+      # Lost near (the top camera loses a ball close ahead): the first sweep starts just right of
+      # where it was, so it is seen again within a few tenths of a second, not after half a
+      # sweep. At the start (nothing seen yet) the ball is at least 0.3 m away, which the first
+      # sweep covers: no sweep at the feet before the turn.
+      SearchBall: {turn: "last_bearing >= 0 and 1 or -1", first: "last_distance > 1 and 'far' or 'near'",
+                   from_deg: "last_distance > 0 and last_distance < 2 and math.max(-100, math.min(100, last_bearing - 20)) or -100",
+                   feet: "last_distance > 0", turn_first: "last_distance > 0 and last_distance < 0.5 and 'bottom' or 'top'"}
       Team: {chasing: false}
     transitions:
       - {to: Support, when: "Team.mate_has_ball", for: 0.5}
@@ -233,7 +252,7 @@ states:
       Team: {chasing: true}
     transitions:
       - {to: Orbit, when: "SearchNet.complete and Perception.ball_visible and should_orbit()",
-         do: [{set: orbit_pan, to: "orbit_deg()"}, {set: plan, to: "plan_mode()"}, {set: dribble_s, to: "should_dribble() and dribble_time() or 0"}]}
+         do: [{set: orbit_pan, to: "orbit_deg()"}, {set: plan, to: "plan_mode()"}, {set: dribble_s, to: "should_dribble() and dribble_time() or 0"}, {set: recheck, to: "needs_recheck()"}]}
       - {to: Carry, when: "SearchNet.complete and Perception.ball_visible and plan_mode() == 'carry'",
          do: [{set: dribble_s, to: "dribble_time()"}, {set: plan, to: "plan_mode()"}]}
       - {to: Dribble, when: "SearchNet.complete and Perception.ball_visible and should_dribble()",
@@ -253,9 +272,9 @@ states:
     on_enter: [{set: orbits, to: "orbits + 1"}]
     transitions:
       - {to: Approach, when: "Perception.ball_age > params.lost_after_s or (Perception.ball_ground_valid and Perception.ball_distance > 0.5)"}
-      - {to: Carry, when: "orbit_done() and plan == 'carry'"}
-      - {to: Dribble, when: "orbit_done() and plan == 'dribble'"}
-      - {to: Kick, when: "orbit_done() and plan ~= 'bearing' and Perception.ball_visible", do: [{set: chosen, to: "front_kick()"}]}
+      - {to: Carry, when: "orbit_done() and not recheck and plan == 'carry'"}
+      - {to: Dribble, when: "orbit_done() and not recheck and plan == 'dribble'"}
+      - {to: Kick, when: "orbit_done() and not recheck and Perception.ball_visible", do: [{set: chosen, to: "front_kick()"}]}
       - {to: SeekNet, when: "orbit_done()"}
       - {when: "ball_placed()", do: [{set: last_bearing, to: "Perception.ball_bearing_deg"}, {set: last_distance, to: "Perception.ball_distance"}]}
   Dribble:
@@ -277,7 +296,7 @@ states:
       Inertial: {}
       Perception: {stimulus: ball}
       FaceBall: {}
-      GoStraight: {speed: 1, sideways: "carry_side()"}
+      GoStraight: {speed: "carry_speed()", sideways: "carry_side()"}
       Team: {chasing: true}
     transitions:
       - {to: LookForBall, when: "Perception.ball_age > params.lost_after_s"}

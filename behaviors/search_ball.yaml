@@ -2,7 +2,10 @@
 # SearchBall (paper 5.5): scan with the head, bottom camera first, then the top one (the top one
 # first when the ball is likely far: after a kick); after three sweeps (two when
 # far: the one at the feet is left to the turn), turn while scanning. It does not look at
-# perception: its parent stops it.
+# perception: its parent stops it. A parent that knows where the ball was starts the first sweep
+# there (from_deg), and one that knows it is not at the feet leaves that sweep out (feet). While
+# turning, the head looks the way the body turns, so what the sweeps did not see comes into view
+# at once rather than after half a turn.
 component: SearchBall
 rate_hz: 10
 params:
@@ -10,6 +13,10 @@ params:
   turn: {type: number, default: 1, min: -1, max: 1, doc: "turn speed in BodySearch, left positive"}
   first: {type: enum, values: [near, far], default: near, doc: "far: the top camera's sweep first"}
   turn_camera_s: {type: number, default: 13, min: 1, max: 60, doc: "BodySearch: seconds per camera, about one turn, so each camera sees all around"}
+  from_deg: {type: number, default: -100, min: -100, max: 100, doc: "head pan where the first sweep starts (it goes left first)"}
+  feet: {type: bool, default: true, doc: "near: the third sweep, at the feet, before the turn"}
+  turn_first: {type: enum, values: [top, bottom], default: top, doc: "BodySearch: the camera of the first turn (bottom: the ball was lost at the feet)"}
+  turn_pan_deg: {type: number, default: 90, min: 0, max: 110, doc: "BodySearch: the head this far towards the turn"}
 lua: |
   -- Head pan for a triangle sweep: right to left on even sweeps, back on odd ones.
   function sweep_pan(t, period)
@@ -25,8 +32,23 @@ lua: |
   function tilt_at(t, period) return phase_at(t, period)[2] end
   -- While turning: a whole turn with the top camera, then one with the bottom camera; switching
   -- every sweep would look the same way with the same camera on every turn.
-  function turn_camera(t, period) return math.floor(t / period) % 2 == 0 and 'top' or 'bottom' end
+  function turn_camera(t, period)
+    local other = params.turn_first == 'top' and 'bottom' or 'top'
+    return math.floor(t / period) % 2 == 0 and params.turn_first or other
+  end
   function turn_tilt(t, period) return turn_camera(t, period) == 'top' and 12 or 0 end
+  -- The first sweep from from_deg: the triangle shifted in time to pass there at the start.
+  function head_pan(t, period) return sweep_pan(t + period * (params.from_deg + 100) / 200, period) end
+  function sweeps_before_turn()
+    if params.first == 'far' or not params.feet then return 2 end
+    return 3
+  end
+  -- Turning, the head looks ahead of the turn; standing (turn 0), it sweeps half as wide.
+  function turn_pan(t, period)
+    if params.turn > 0 then return params.turn_pan_deg end
+    if params.turn < 0 then return -params.turn_pan_deg end
+    return sweep_pan(t, period) * 0.5
+  end
 outputs:
   sweeps: "math.floor(state_time / params.sweep_s)"
 initial: HeadSearch
@@ -34,11 +56,11 @@ states:
   HeadSearch:
     activate:
       Perception: {camera: "camera_at(state_time, params.sweep_s)"}
-      Head: {mode: position, pan_deg: "sweep_pan(state_time, params.sweep_s)", tilt_deg: "tilt_at(state_time, params.sweep_s)"}
+      Head: {mode: position, pan_deg: "head_pan(state_time, params.sweep_s)", tilt_deg: "tilt_at(state_time, params.sweep_s)"}
     transitions:
-      - {to: BodySearch, when: "state_time >= (params.first == 'far' and 2 or 3) * params.sweep_s"}
+      - {to: BodySearch, when: "state_time >= sweeps_before_turn() * params.sweep_s"}
   BodySearch:
     activate:
       Perception: {camera: "turn_camera(state_time, params.turn_camera_s)"}
-      Head: {mode: position, pan_deg: "sweep_pan(state_time, params.sweep_s) * 0.5", tilt_deg: "turn_tilt(state_time, params.turn_camera_s)"}
+      Head: {mode: position, pan_deg: "turn_pan(state_time, params.sweep_s)", tilt_deg: "turn_tilt(state_time, params.turn_camera_s)"}
       Body: {v: 0, w: "params.turn"}
