@@ -307,7 +307,9 @@ states:
       Inertial: {}
       Perception: {stimulus: ball}
       FaceBall: {}
-      FixMove: {movement: "chosen", align_x: "align(1)", align_y: "align(2)"}
+      # The walk to the kick's spot at the walk's full speed (FixMove's default is half): up to
+      # 7 cm sideways for a front kick takes 1.4 s rather than 2.8.
+      FixMove: {movement: "chosen", align_x: "align(1)", align_y: "align(2)", align_speed: 1}
       Team: {chasing: true}
     transitions:
       - {to: Approach, when: "FixMove.done and Perception.ball_visible"}

@@ -41,13 +41,17 @@ struct FixMove : Component {
                               0, "the movement file to play");
   NumberIn align_x = number_in("align_x", 0, -0.5, 0.5, "walk this far forward (+) first, metres");
   NumberIn align_y = number_in("align_y", 0, -0.5, 0.5, "walk this far left (+) first, metres");
+  NumberIn align_speed = number_in("align_speed", kAlignSpeed, 0.1, 1.0,
+                                   "the alignment walk's speed, fraction of the walk's max speeds (ramps balance above a few cm)");
 
   NumberOut progress = number_out("progress", "of the movement, 0..1 (0 while aligning)");
   BoolOut done = bool_out("done", "this movement finished");
   EnumOut<Phase> phase = enum_out<Phase>("phase", {"idle", "aligning", "playing", "done", "failed"});
 
-  // Alignment walks at this fraction of the walk's max speeds: slow enough to keep the ramps of
-  // the walk engine short against the walk, so time x speed is the distance (no odometry).
+  // Alignment walks by default at this fraction of the walk's max speeds: slow enough to keep the
+  // ramps of the walk engine short against the walk, so time x speed is the distance (no
+  // odometry). `align_speed` may ask for more: the settle below balances the ramps as long as
+  // the walk reaches its speed (at full speed, from about 2 cm forward and 1 cm sideways).
   static constexpr double kAlignSpeed = 0.5;
   static constexpr double kMinAlign = 0.01;  // m: below this, walking would only add error
   static constexpr double kSettleMax = 1.0;  // s: wait this long at most for the walk to stop
@@ -115,7 +119,7 @@ struct FixMove : Component {
     } else {
       const platform::WalkLimits lim = robot.walk_limits();
       const double x = align_x, y = align_y;
-      const double vx = kAlignSpeed * lim.max_forward, vy = kAlignSpeed * lim.max_sideways;
+      const double vx = align_speed * lim.max_forward, vy = align_speed * lim.max_sideways;
       // Both axes at once, scaled so that they arrive together.
       align_time_ = std::max(vx > 0 ? std::abs(x) / vx : 0.0, vy > 0 ? std::abs(y) / vy : 0.0);
       if (std::hypot(x, y) > kMinAlign && align_time_ > 0) {
