@@ -248,7 +248,9 @@ states:
   SeekNet:
     activate:
       Inertial: {}
-      SearchNet: {goal: "params.goal"}
+      # The horizon in 3 s rather than 4 (73 deg/s, 2.4 deg a frame: the posts are still taken
+      # whole and centred): the robot stands still for it once or twice a goal.
+      SearchNet: {goal: "params.goal", sweep_s: 3}
       Team: {chasing: true}
     transitions:
       - {to: Orbit, when: "SearchNet.complete and Perception.ball_visible and should_orbit()",
