@@ -220,13 +220,13 @@ states:
     activate:
       Inertial: {}
       Perception: {stimulus: ball}
+      # Sweeps of 2.6 s rather than 3 (77 deg/s): the search at the start is mostly the first two.
       # Lost near (the top camera loses a ball close ahead): the first sweep starts just right of
       # where it was, so it is seen again within a few tenths of a second, not after half a
-      # sweep. At the start (nothing seen yet) the ball is at least 0.3 m away, which the first
-      # sweep covers: no sweep at the feet before the turn.
-      SearchBall: {turn: "last_bearing >= 0 and 1 or -1", first: "last_distance > 1 and 'far' or 'near'",
+      # sweep; lost at the feet, the turn looks with the bottom camera first.
+      SearchBall: {turn: "last_bearing >= 0 and 1 or -1", first: "last_distance > 1 and 'far' or 'near'", sweep_s: 2.6,
                    from_deg: "last_distance > 0 and last_distance < 2 and math.max(-100, math.min(100, last_bearing - 20)) or -100",
-                   feet: "last_distance > 0", turn_first: "last_distance > 0 and last_distance < 0.5 and 'bottom' or 'top'"}
+                   turn_first: "last_distance > 0 and last_distance < 0.5 and 'bottom' or 'top'"}
       Team: {chasing: false}
     transitions:
       - {to: Support, when: "Team.mate_has_ball", for: 0.5}

@@ -3,7 +3,7 @@
 # first when the ball is likely far: after a kick); after three sweeps (two when
 # far: the one at the feet is left to the turn), turn while scanning. It does not look at
 # perception: its parent stops it. A parent that knows where the ball was starts the first sweep
-# there (from_deg), and one that knows it is not at the feet leaves that sweep out (feet). While
+# there (from_deg). While
 # turning, the head looks the way the body turns, so what the sweeps did not see comes into view
 # at once rather than after half a turn.
 component: SearchBall
@@ -14,7 +14,6 @@ params:
   first: {type: enum, values: [near, far], default: near, doc: "far: the top camera's sweep first"}
   turn_camera_s: {type: number, default: 13, min: 1, max: 60, doc: "BodySearch: seconds per camera, about one turn, so each camera sees all around"}
   from_deg: {type: number, default: -100, min: -100, max: 100, doc: "head pan where the first sweep starts (it goes left first)"}
-  feet: {type: bool, default: true, doc: "near: the third sweep, at the feet, before the turn"}
   turn_first: {type: enum, values: [top, bottom], default: top, doc: "BodySearch: the camera of the first turn (bottom: the ball was lost at the feet)"}
   turn_pan_deg: {type: number, default: 90, min: 0, max: 110, doc: "BodySearch: the head this far towards the turn"}
 lua: |
@@ -39,10 +38,7 @@ lua: |
   function turn_tilt(t, period) return turn_camera(t, period) == 'top' and 12 or 0 end
   -- The first sweep from from_deg: the triangle shifted in time to pass there at the start.
   function head_pan(t, period) return sweep_pan(t + period * (params.from_deg + 100) / 200, period) end
-  function sweeps_before_turn()
-    if params.first == 'far' or not params.feet then return 2 end
-    return 3
-  end
+  function sweeps_before_turn() return params.first == 'far' and 2 or 3 end
   -- Turning, the head looks ahead of the turn; standing (turn 0), it sweeps half as wide.
   function turn_pan(t, period)
     if params.turn > 0 then return params.turn_pan_deg end
