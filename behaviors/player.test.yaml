@@ -154,3 +154,16 @@ cases:
         active: {Inertial: {}, WatchBall: {}, Team: {chasing: false}}
       - at: 3.2
         state: Approach
+  - name: a ball beyond a kick's reach is carried towards the goal, straight on, until a kick reaches
+    stubs:
+      - {at: 0, Perception: {ball_visible: true, ball_ground_valid: true, ball_distance: 0.2, ball_ground_x: 0.2, ball_ground_y: 0}}
+      # at (-1.5, 0) facing the goal: the ball at (-1.3, 0), 4.3 m from the goal's centre
+      - {at: 1, SearchNet: {complete: true, net_found: true, net_pan_deg: 0, pose_valid: true, pose_x: -1.5, pose_y: 0, pose_theta_deg: 0}}
+    expect:
+      # (4.3 - 3.2 + 0.4) m at 0.1 m/s
+      - at: 1.05
+        state: Carry
+        vars: {plan: carry, dribble_s: "~ 15"}
+        active: {Inertial: {}, Perception: {stimulus: ball}, FaceBall: {}, GoStraight: {speed: 1, sideways: 0}, Team: {chasing: true}}
+      - at: 15.95
+        state: Carry

@@ -171,7 +171,8 @@ lua: |
   end
   -- After a walk round by the plan (the net's sides or the pose), the robot faces the plan's
   -- direction: the plan is walked or kicked ahead without another scan (2 to 4 s). By the net's
-  -- bearing alone, which a partial view of the net gives, it looks again.
+  -- bearing alone, which a partial view of the net gives, or with the goal near, where the
+  -- robot's view of the posts is not the ball's, it looks again.
   function orbit_done() return state_time > math.rad(math.abs(orbit_pan)) / 0.2 end
   function needs_recheck()
     local g = Perception.ball_ground_valid and gap()

@@ -54,3 +54,20 @@ cases:
       - at: 6.05
         state: BodySearch
         active: {Perception: {camera: top}, Head: {tilt_deg: 12}, Body: {v: 0, w: 1}}
+  - name: a search from where the ball was lost starts its first sweep there, going left
+    params: {from_deg: 0}
+    expect:
+      - at: 0.05
+        state: HeadSearch
+        active: {Perception: {camera: bottom}, Head: {mode: position, tilt_deg: 0, pan_deg: "~ 0"}}
+      - at: 1.45
+        active: {Perception: {camera: bottom}, Head: {pan_deg: "> 90"}}
+  - name: turning, the head looks ahead of the turn, and a ball lost at the feet is looked for with the bottom camera first
+    params: {turn: -1, turn_first: bottom}
+    expect:
+      - at: 9.5
+        state: BodySearch
+        active: {Perception: {camera: bottom}, Head: {tilt_deg: 0, pan_deg: -90}, Body: {v: 0, w: -1}}
+      - at: 23
+        state: BodySearch
+        active: {Perception: {camera: top}, Head: {tilt_deg: 12, pan_deg: -90}, Body: {w: -1}}

@@ -3,9 +3,8 @@
 # first when the ball is likely far: after a kick); after three sweeps (two when
 # far: the one at the feet is left to the turn), turn while scanning. It does not look at
 # perception: its parent stops it. A parent that knows where the ball was starts the first sweep
-# there (from_deg). While
-# turning, the head looks the way the body turns, so what the sweeps did not see comes into view
-# at once rather than after half a turn.
+# there (from_deg). While turning, the head looks the way the body turns, so what the sweeps did
+# not see comes into view at once rather than after half a turn.
 component: SearchBall
 rate_hz: 10
 params:
@@ -38,7 +37,6 @@ lua: |
   function turn_tilt(t, period) return turn_camera(t, period) == 'top' and 12 or 0 end
   -- The first sweep from from_deg: the triangle shifted in time to pass there at the start.
   function head_pan(t, period) return sweep_pan(t + period * (params.from_deg + 100) / 200, period) end
-  function sweeps_before_turn() return params.first == 'far' and 2 or 3 end
   -- Turning, the head looks ahead of the turn; standing (turn 0), it sweeps half as wide.
   function turn_pan(t, period)
     if params.turn > 0 then return params.turn_pan_deg end
@@ -54,7 +52,7 @@ states:
       Perception: {camera: "camera_at(state_time, params.sweep_s)"}
       Head: {mode: position, pan_deg: "head_pan(state_time, params.sweep_s)", tilt_deg: "tilt_at(state_time, params.sweep_s)"}
     transitions:
-      - {to: BodySearch, when: "state_time >= sweeps_before_turn() * params.sweep_s"}
+      - {to: BodySearch, when: "state_time >= (params.first == 'far' and 2 or 3) * params.sweep_s"}
   BodySearch:
     activate:
       Perception: {camera: "turn_camera(state_time, params.turn_camera_s)"}
