@@ -27,7 +27,7 @@ params:
   max_orbits: {type: number, default: 3, min: 0, max: 10, doc: "walks round the ball between two approaches"}
   dribble_to_m: {type: number, default: 0.8, min: 0.2, max: 3, doc: "towards the point this far before the goal's centre"}
   carry_max_s: {type: number, default: 30, min: 0, max: 60, doc: "a ball beyond front_reach_m (by the pose) is walked towards the goal for up to this long rather than kicked there (0: kicked)"}
-  carry_past_m: {type: number, default: 0.4, min: 0, max: 2, doc: "walked this far inside front_reach_m"}
+  carry_past_m: {type: number, default: 0.3, min: 0, max: 2, doc: "walked this far inside front_reach_m"}
   recheck_within_m: {type: number, default: 1.8, min: 0, max: 10, doc: "a goal nearer than this is scanned for again after a walk round (the net's sides seen from the robot, 0.3 m behind the ball and moved round it, are off by more than the margin)"}
   min_orbit_deg: {type: number, default: 5, min: 0, max: 45, doc: "a walk round the ball shorter than this is not made: the kick goes from here"}
 vars:
