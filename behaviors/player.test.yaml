@@ -160,10 +160,10 @@ cases:
       # at (-1.5, 0) facing the goal: the ball at (-1.3, 0), 4.3 m from the goal's centre
       - {at: 1, SearchNet: {complete: true, net_found: true, net_pan_deg: 0, pose_valid: true, pose_x: -1.5, pose_y: 0, pose_theta_deg: 0}}
     expect:
-      # (4.3 - 3.2 + 0.4) m at 0.1 m/s
+      # (4.3 - 3.2 + 0.3) m at 0.1 m/s
       - at: 1.05
         state: Carry
-        vars: {plan: carry, dribble_s: "~ 15"}
+        vars: {plan: carry, dribble_s: "~ 14"}
         active: {Inertial: {}, Perception: {stimulus: ball}, FaceBall: {}, GoStraight: {speed: 1, sideways: 0}, Team: {chasing: true}}
-      - at: 15.95
+      - at: 14.95
         state: Carry
