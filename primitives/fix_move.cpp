@@ -42,7 +42,8 @@ struct FixMove : Component {
   NumberIn align_x = number_in("align_x", 0, -0.5, 0.5, "walk this far forward (+) first, metres");
   NumberIn align_y = number_in("align_y", 0, -0.5, 0.5, "walk this far left (+) first, metres");
   NumberIn align_speed = number_in("align_speed", kAlignSpeed, 0.1, 1.0,
-                                   "the alignment walk's speed, fraction of the walk's max speeds (ramps balance above a few cm)");
+                                   "the alignment walk's speed, fraction of the walk's max speeds (the settle "
+                                   "balances the walk's ramps from a few cm on)");
 
   NumberOut progress = number_out("progress", "of the movement, 0..1 (0 while aligning)");
   BoolOut done = bool_out("done", "this movement finished");
