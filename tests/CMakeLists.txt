@@ -20,8 +20,6 @@ foreach(area IN LISTS areas)
     target_compile_definitions(${target} PRIVATE ACTIVA_BINARY="$<TARGET_FILE:activa>")  # `activa push` end to end
     add_dependencies(${target} activa)
   endif()
-  # Labelled by area, so a build that makes only some binaries (tools/test.sh's ThreadSanitizer
-  # one) runs theirs with ctest -L, in parallel.
   list(LENGTH srcs n)
   if(n GREATER 3)  # a precompiled header pays for itself from a few files on
     if(area STREQUAL "manager")
@@ -30,6 +28,8 @@ foreach(area IN LISTS areas)
       activa_precompile(${target} eigen yaml json gtest)
     endif()
   endif()
+  # Labelled by area, so a build that makes only some binaries (tools/test.sh's ThreadSanitizer
+  # one) runs theirs with ctest -L, in parallel.
   gtest_discover_tests(${target} WORKING_DIRECTORY ${ACTIVA_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
 endforeach()
 
